@@ -1,9 +1,11 @@
 //! Reynolds solver: one steady pressure solve of a 2-D pad on 100 × 100 cells (assembly +
-//! sparse Cholesky + solve). The issue #5 target (steady smooth *tire* solve on 101² in under
-//! 50 ms, with load balance) needs the tire model; this bench measures its linear core.
+//! sparse Cholesky + solve), and the coupled steady tire film (film, cavitation, spring bed,
+//! contact and load balance by Newton) on 48 × 48 cells, 30 mph, 1 mm of water. The issue #5
+//! target is the tire on 101² in under 50 ms; it takes ~10 s today (docs/performance.md).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use skid_solver::wet::{inclined_pad, InclinedPad, Wedge};
+use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
+use skid_solver::wet::{inclined_pad, InclinedPad, TireFilm, Wedge};
 
 fn bench(c: &mut Criterion) {
     let pad = InclinedPad {
@@ -15,11 +17,29 @@ fn bench(c: &mut Criterion) {
     c.bench_function("wet/pad_steady_100x100", |b| {
         b.iter(|| inclined_pad(&pad, 13.4, 1e-3, 100, 100, Wedge::Upwind).expect("solve"))
     });
+    let tire = TireFilm::new(&skid_solver::test_problems::tire_film(
+        48,
+        30.0 * skid_solver::units::MPH,
+        1e-3,
+    ))
+    .expect("valid tire film");
+    let smooth = vec![0.0; tire.len()];
+    c.bench_function("wet/tire_steady_48x48", |b| {
+        b.iter(|| {
+            steady(
+                &tire,
+                &smooth,
+                &SteadySettings::default(),
+                &mut Patterns::default(),
+            )
+            .expect("steady tire film")
+        })
+    });
 }
 
 criterion_group! {
     name = benches;
-    config = Criterion::default().sample_size(20);
+    config = Criterion::default().sample_size(10);
     targets = bench
 }
 criterion_main!(benches);

@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: lwst-wet-field
 tool_version: 0.1.0
-commit: a3f2d34574a086506ff87c54343bf8f475532ea8
+commit: ce427c18f4570eb09899febe8646205759e00079
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless lwst-wet-field
 seed: 3719

@@ -28,4 +28,8 @@ pub enum SolverError {
     /// The finite-element solver failed (see [`crate::fe::FeError`]).
     #[error(transparent)]
     Fe(#[from] crate::fe::FeError),
+
+    /// The coupled wet tire-film solve failed (see [`crate::wet::WetError`]).
+    #[error(transparent)]
+    Wet(#[from] crate::wet::WetError),
 }

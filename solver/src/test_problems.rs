@@ -160,3 +160,27 @@ pub fn synthetic_dma(
     }
     (w, data)
 }
+
+/// The dissertation's parametric-study tire (§3.6: 4850 N, 25 psi, 80 mm contact width,
+/// patch length load/(inflation·width); radius 0.35 m stand-in) sliding at `speed` over
+/// `depth` of standing water on a `cells × cells` grid, with a 10 µm film threshold.
+pub fn tire_film(cells: usize, speed: f64, depth: f64) -> crate::wet::TireFilmParams {
+    let (load, inflation, width) = (4850.0, 25.0 * crate::units::PSI, 0.08);
+    let length = load / (inflation * width);
+    crate::wet::TireFilmParams {
+        load,
+        radius: 0.35,
+        width,
+        patch_length: length,
+        bed: crate::wet::SpringBed::dissertation(inflation, length, width),
+        speed,
+        viscosity: 1.0016e-3,
+        water_depth: depth,
+        min_film: 10e-6,
+        inlet: 0.5 * length,
+        outlet: 0.5 * length,
+        cells_x: cells,
+        cells_y: cells,
+        scheme: crate::wet::FluxScheme::Upwind,
+    }
+}

@@ -101,11 +101,25 @@ pub enum WetGeometry {
 pub struct WetNumerics {
     pub geometry: WetGeometry,
     pub grid: usize,
-    /// `upwind` or `central`.
+    /// `upwind`, `central` or `upwind2`.
     pub wedge: &'static str,
+    /// Tire: transient steps (0 = steady).
+    pub steps: usize,
+    /// Tire: whether the pavement roughness enters the gap.
+    pub roughness: bool,
+    /// Tire: film threshold h_min (m).
+    pub min_film: f64,
+    /// Tire: patch centre to domain inlet (m); `None` = half the patch length.
+    pub inlet_length: Option<f64>,
+    /// Tire: Newton tolerance (steady; transient steps 100× it).
+    pub tolerance: f64,
 }
 
-fn resolve_wet_numerics(w: Option<&RawWetNumerics>) -> Result<WetNumerics, SpecError> {
+fn resolve_wet_numerics(
+    w: Option<&RawWetNumerics>,
+    level: Level,
+) -> Result<WetNumerics, SpecError> {
+    let ci = level == Level::Ci;
     let d = RawWetNumerics::default();
     let w = w.unwrap_or(&d);
     let geometry = match &w.geometry {
@@ -201,16 +215,39 @@ fn resolve_wet_numerics(w: Option<&RawWetNumerics>) -> Result<WetNumerics, SpecE
             check_bounds(n as f64, "numerics.wet.grid", &n.to_string())?;
             n as usize
         }
+        None if ci => 24,
         None => 100,
     };
     let wedge = match choice(w.wedge.as_deref(), "numerics.wet.wedge", "upwind")? {
         "central" => "central",
+        "upwind2" => "upwind2",
         _ => "upwind",
     };
+    let tire = geometry == WetGeometry::Tire;
+    if tire && wedge == "central" {
+        return Err(SpecError::invalid(
+            "numerics.wet.wedge",
+            "central",
+            "upwind or upwind2 for the tire film (central differences oscillate at the cavitation front; central is for the rigid validation pads)",
+        ));
+    }
+    if !tire && wedge == "upwind2" {
+        return Err(SpecError::invalid(
+            "numerics.wet.wedge",
+            "upwind2",
+            "upwind or central for the rigid validation pads (upwind2 is the tire film's second-order scheme)",
+        ));
+    }
+    let q = |r: &Option<RawQuantity>, n: &str| qty(r.as_ref(), &format!("numerics.wet.{n}"));
     Ok(WetNumerics {
         geometry,
         grid,
         wedge,
+        steps: int_field(w.steps, "numerics.wet.steps", if ci { 40 } else { 1500 })?,
+        roughness: w.roughness.unwrap_or(true),
+        min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
+        inlet_length: q(&w.inlet_length, "inlet_length")?,
+        tolerance: q(&w.tolerance, "tolerance")?.expect("numerics.wet.tolerance has a default"),
     })
 }
 
@@ -906,7 +943,7 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
             )?
             .expect("default"),
         },
-        wet: resolve_wet_numerics(rn.wet.as_ref())?,
+        wet: resolve_wet_numerics(rn.wet.as_ref(), level)?,
         fe: resolve_fe_numerics(rn.fe.as_ref(), level)?,
     };
     let ifi = match &raw.ifi {

@@ -126,6 +126,11 @@ pub struct RawWetNumerics {
     pub geometry: Option<serde_yaml::Value>,
     pub grid: Option<u64>,
     pub wedge: Option<String>,
+    pub steps: Option<u64>,
+    pub roughness: Option<bool>,
+    pub min_film: Option<RawQuantity>,
+    pub inlet_length: Option<RawQuantity>,
+    pub tolerance: Option<RawQuantity>,
 }
 
 #[derive(Debug, Clone, Deserialize)]

@@ -34,6 +34,10 @@ pub const CANONICAL: &[(&str, &str)] = &[
         "wet-inclined-pad",
         include_str!("../scenes/wet-inclined-pad.yaml"),
     ),
+    (
+        "wet-smooth-65mph",
+        include_str!("../scenes/wet-smooth-65mph.yaml"),
+    ),
     ("fe-block-2d", include_str!("../scenes/fe-block-2d.yaml")),
     ("fe-block-3d", include_str!("../scenes/fe-block-3d.yaml")),
     (

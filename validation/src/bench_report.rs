@@ -41,6 +41,11 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
         "< 50 ms (#4)",
     ),
     (
+        "wet_tire_steady_48x48",
+        "coupled tire film, steady smooth, 49² nodes (dry contact + Newton)",
+        "50 ms on 101² (#5); 101² is ~10 s, not benched",
+    ),
+    (
         "wet_pad_steady_100x100",
         "Reynolds assembly + sparse Cholesky + solve, 101² nodes",
         "linear core of the 50 ms tire target (#5)",

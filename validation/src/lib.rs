@@ -20,6 +20,7 @@ pub mod runner;
 pub mod shard;
 pub mod stages;
 pub mod table;
+pub mod wet_tire;
 
 pub use error::RunError;
 

@@ -337,6 +337,9 @@ pub fn point_tables(sc: Option<&skid_spec::Scene>, r: &PointResult) -> Vec<Table
     if let Some(fe) = &r.fe_sliding {
         v.push(crate::fe_sliding::table(fe));
     }
+    if let (Some(sc), Some(w), Some(surface)) = (sc, &r.wet, &r.surface) {
+        v.extend(crate::wet_tire::tables(sc, surface, w));
+    }
     v
 }
 
@@ -448,6 +451,16 @@ fn point_analyses(set_point: &skid_spec::Scene, r: &PointResult) -> Map<String, 
                     "skid_number": h.iter().map(|x| skid_solver::indices::skid_number(x.mu)).collect::<Vec<_>>(),
                     "speed_m_s": set_point.conditions.speeds,
                     "pressure_distribution": set_point.numerics.hysteresis.pressure,
+                })
+            }),
+            Analysis::Wet if r.wet.is_some() => r.wet.as_ref().map(|w| {
+                json!({
+                    "geometry": "tire",
+                    "speed_m_s": w.iter().map(|p| p.speed).collect::<Vec<_>>(),
+                    "total_drag_n": w.iter().map(|p| p.forces.map(|f| f.total_drag())).collect::<Vec<_>>(),
+                    "contact_load_n": w.iter().map(|p| p.forces.map(|f| f.contact_load)).collect::<Vec<_>>(),
+                    "converged": w.iter().map(|p| p.error.is_none()).collect::<Vec<_>>(),
+                    "errors": w.iter().map(|p| p.error.as_ref().map(|e| e.to_string())).collect::<Vec<_>>(),
                 })
             }),
             Analysis::Wet => r.film.as_ref().map(|f| {

@@ -41,6 +41,8 @@ pub struct PointResult {
     pub hysteresis: Option<Vec<PatchResult>>,
     /// Wet model on a validation geometry: per speed (pad) or one (squeeze strip).
     pub film: Option<Vec<PadResult>>,
+    /// Wet model on the tire: one point per speed.
+    pub wet: Option<Vec<crate::wet_tire::WetPoint>>,
     /// The FE block procedure.
     pub fe_block: Option<crate::fe_block::FeBlockRun>,
     /// The FE sliding procedure, one point per speed.
@@ -61,6 +63,7 @@ impl PointResult {
             material: None,
             hysteresis: None,
             film: None,
+            wet: None,
             fe_block: None,
             fe_sliding: None,
             unavailable: Vec::new(),
@@ -73,7 +76,6 @@ impl PointResult {
 fn unavailable(stage: Stage, scene: &Scene) -> Option<(&'static str, String)> {
     let todo = |m: &str| Some(("not_implemented", m.to_owned()));
     match stage {
-        Stage::Wet => todo("the wet traction model (issue #5) is not implemented yet"),
         Stage::Fe => crate::fe_sliding::unavailable(scene).map(|m| ("not_implemented", m)),
         Stage::Material => scene.tire.as_ref().and_then(|t| t.rubber.material().err()).map(|m| ("missing_data", m)),
         Stage::Ifi if scene.ifi_friction.is_none() && !scene.analyses.contains(&Analysis::Hysteresis) => todo(
@@ -270,7 +272,13 @@ pub fn run_point(scene: &Scene) -> Result<PointResult, RunError> {
                 let m = r.material.as_ref().expect("the material stage ran");
                 r.fe_sliding = Some(crate::fe_sliding::run(scene, m).map_err(&err)?);
             }
-            Stage::Wet => unreachable!("stage {stage:?} is blocked above"),
+            Stage::Wet => {
+                let surface = r.surface.as_ref().expect("planned after surface");
+                r.wet = Some(
+                    crate::wet_tire::run(scene, surface)
+                        .map_err(|e| err(skid_solver::SolverError::Wet(e)))?,
+                );
+            }
         }
         r.stages.push(stage);
     }

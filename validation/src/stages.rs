@@ -43,7 +43,8 @@ impl Stage {
             Stage::Surface | Stage::Material | Stage::Film => &[],
             Stage::Texture => &[Stage::Surface],
             Stage::Hysteresis => &[Stage::Texture, Stage::Material],
-            Stage::Wet => &[Stage::Surface, Stage::Material],
+            // the spring-bed tire has no rubber law: the film needs only the pavement
+            Stage::Wet => &[Stage::Surface],
             Stage::Fe => &[Stage::Surface, Stage::Material],
             // Gallaway and PAVDRN take the texture depth (ETD from the MPD).
             Stage::Hydroplaning => &[Stage::Texture],

@@ -152,18 +152,27 @@ fn texture_only_scene_runs_no_material_wet_or_fe_stage() {
 /// such, never as numbers.
 #[test]
 fn default_scene_runs() {
+    // at the ci level: the full level's 100 × 100 tire film is a `skid run`, not a test
     let dir = tempfile::tempdir().unwrap();
-    let o = run_in(dir.path(), &["--quiet"]);
+    let o = run_in(dir.path(), &["run", "--level", "ci", "--quiet"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = summary(&dir.path().join("out"), "lwst-wet-field");
     assert_eq!(
         s["stages"],
-        serde_json::json!(["surface", "texture", "hydroplaning"])
+        serde_json::json!(["surface", "texture", "wet", "hydroplaning"])
     );
-    assert_eq!(
-        s["analyses"]["wet"]["status"],
-        serde_json::json!("not_implemented")
-    );
+    // the rough-pavement transient does not converge yet (issue #5): every speed is a row
+    // with converged = false and the typed error, never a number
+    let wet = &s["analyses"]["wet"];
+    assert_eq!(wet["geometry"], serde_json::json!("tire"));
+    let conv = wet["converged"].as_array().unwrap();
+    assert_eq!(conv.len(), 4);
+    for (c, e) in conv.iter().zip(wet["errors"].as_array().unwrap()) {
+        assert_eq!(c.as_bool().unwrap(), e.is_null());
+        if !c.as_bool().unwrap() {
+            assert!(e.as_str().unwrap().contains("did not converge"), "{e}");
+        }
+    }
     assert!(s["analyses"]["texture"]["mpd_mm"].as_f64().is_some());
 }
 

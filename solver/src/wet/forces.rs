@@ -85,3 +85,64 @@ pub fn forces(grid: &Grid, s: &Scales, p: &[f64], h: &[f64], tire_slope: &[f64],
     }
     f
 }
+
+/// Forces of the coupled tire film (N), from [`super::coupled::FilmState`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TireForces {
+    /// ∫p dA: the load the film carries.
+    pub lift: f64,
+    /// ∫c dA: the load the pavement carries as solid contact.
+    pub contact_load: f64,
+    /// ∫τ_t dA with $\tau_t = \theta\,\eta V/h - \tfrac h2\partial_x p$: the Couette shear acts
+    /// on the filled fraction θ of a cavitated film (skid's choice: striated JFO flow); the
+    /// Poiseuille part vanishes there with ∂p/∂x.
+    pub viscous_drag: f64,
+    /// −∫p ∂z_t/∂x dA on the deformed tire surface $z_t = h_0 + s + w$.
+    pub pressure_drag: f64,
+    /// Smallest film gap over the domain (m).
+    pub min_film: f64,
+}
+
+impl TireForces {
+    pub fn total_drag(&self) -> f64 {
+        self.viscous_drag + self.pressure_drag
+    }
+}
+
+/// Forces of a tire film state over the pavement `roughness` (dimensionless heights).
+pub fn tire_forces(
+    t: &super::tire::TireFilm,
+    s: &super::coupled::FilmState,
+    roughness: &[f64],
+) -> TireForces {
+    let sc = &t.scales;
+    let g = &t.grid;
+    let h = s.gap(t, roughness);
+    let dpdx = ddx(g, &s.pressure);
+    let surface: Vec<f64> = t
+        .shape
+        .iter()
+        .zip(&s.deflection)
+        .map(|(a, b)| a + b)
+        .collect();
+    let dzdx = ddx(g, &surface);
+    let (a2, gap, v) = (sc.a * sc.a, sc.gap(), t.params.speed);
+    let mut f = TireForces {
+        lift: 0.0,
+        contact_load: 0.0,
+        viscous_drag: 0.0,
+        pressure_drag: 0.0,
+        min_film: f64::INFINITY,
+    };
+    for k in 0..t.len() {
+        let w = t.area[k] * a2;
+        let (pp, hh) = (sc.p_h * s.pressure[k], gap * h[k]);
+        let theta = (1.0 - s.cavity[k]).clamp(0.0, 1.0);
+        f.lift += w * pp;
+        f.contact_load += w * sc.p_h * s.contact[k];
+        f.viscous_drag += w * (theta * sc.eta * v / hh - 0.5 * hh * sc.p_h / sc.a * dpdx[k]);
+        f.pressure_drag -= w * pp * (sc.a / sc.r) * dzdx[k];
+        f.min_film = f.min_film.min(hh);
+    }
+    f
+}

@@ -6,14 +6,21 @@
 //! cavitation, transient rough runs) is still to come (issue #5).
 
 pub mod cavitation;
+pub mod coupled;
+pub mod error;
 pub mod forces;
 pub mod pads;
 pub mod reynolds;
 pub mod scales;
 pub mod spring_bed;
+pub mod steady;
+pub mod tire;
+pub mod transient;
 
-pub use forces::Forces;
+pub use error::WetError;
+pub use forces::{Forces, TireForces};
 pub use pads::{inclined_pad, squeeze_strip, InclinedPad, PadResult, SqueezeStrip};
 pub use reynolds::{Grid, Problem, Wedge};
 pub use scales::Scales;
 pub use spring_bed::SpringBed;
+pub use tire::{FluxScheme, TireFilm, TireFilmParams};

@@ -19,6 +19,9 @@ use faer::Mat;
 
 use crate::SolverError;
 
+/// Cells per direction of the dissertation's grid (§3.4.1.1: 100 × 100 elements).
+pub const DISSERTATION_CELLS: f64 = 100.0;
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpringBed {
     /// Foundation modulus k_a (N/m³).
@@ -33,12 +36,20 @@ pub fn dissertation_stiffness(inflation: f64, length: f64, width: f64) -> f64 {
 }
 
 impl SpringBed {
-    /// The dissertation's bed for a patch L × B at inflation P (Pa).
+    /// The dissertation's bed for a patch L × B at inflation P (Pa): k and q (eqs. 3.12,
+    /// 3.14) split evenly over the nodes of its 100 × 100 grid (§3.4.1.1), so that the
+    /// nodal balance $\tfrac kN w_i + \tfrac qN\sum(w_i - w_{nb}) = p_i\,LB/N$ becomes the
+    /// continuum $k_a w - t_s\nabla^2 w = p$ with $k_a = k/(LB)$ and
+    /// $t_s = q\,\Delta x_d\Delta y_d/(LB) = q/100^2$ (Δx_d, Δy_d the dissertation's cell;
+    /// isotropic form). The spreading length $\sqrt{t_s/k_a} = \sqrt{LB}/100$ is one cell of
+    /// the dissertation's grid, as in its discrete model, but fixed in metres here, so the
+    /// deflection no longer depends on the grid.
     pub fn dissertation(inflation: f64, length: f64, width: f64) -> SpringBed {
         let k = dissertation_stiffness(inflation, length, width);
+        let q = k; // eq. 3.14 = eq. 3.12
         SpringBed {
             foundation: k / (length * width),
-            tension: k,
+            tension: q / DISSERTATION_CELLS.powi(2),
         }
     }
 

@@ -200,6 +200,8 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "wet.squeeze.strip_load", source: "squeeze strip p = 6ηV(B²/4 − x²)/h³", tolerance: 1e-10, justification: "stencil exact for the parabola; trapezoid error is exactly −ΔX² (checked to round-off)", measure: squeeze },
         Check { id: "wet.pad.finite_width_limit", source: "finite pad → infinite-width load", tolerance: 0.1, justification: "side leakage ~ L/B: deficit at B/L = 8 below 10 %, falling monotonically", measure: finite_width },
         Check { id: "wet.nondim.invariance", source: "eq. 3.9: same groups ⇒ same P", tolerance: 1e-12, justification: "identical dimensionless systems: round-off only", measure: invariance },
+        Check { id: "wet.tire.load_balance", source: "§3.4.2 criterion 1 (UL + contact = W) on the steady smooth tire film (§3.4.1.1)", tolerance: 1e-8, justification: "the load row of the converged Newton system (tolerance 1e-8 on it)", measure: tire_load_balance },
+        Check { id: "wet.tire.complementarity", source: "JFO P ≥ 0, θ ≤ 1, Pϑ = 0 and contact C ≥ 0, (H − H_min)C = 0; smoothed Fischer–Burmeister (Kanzow 1996)", tolerance: 2e-8, justification: "the smoothing makes ab = μ² = 1e-8 where both are active; Newton tolerance 1e-8 on top", measure: tire_complementarity },
         Check { id: "wet.scales.hertz", source: "eqs. 3.7–3.8 with Hertz's 3 (not 2.5)", tolerance: 1e-14, justification: "p_h = 1.5 × mean pressure, a³ = 3FR/(2E'): round-off", measure: hertz_scales },
     ]
 }
@@ -242,7 +244,9 @@ fn bed_refinement() -> Result<f64, String> {
             w[c * n + c]
         })
     };
-    let (a, b, c) = (centre(8)?, centre(16)?, centre(32)?);
+    // the shear layer's spreading length √(LB)/100 ≈ 1.2 mm must be resolved: cells of
+    // 0.94, 0.47 and 0.23 mm along x
+    let (a, b, c) = (centre(64)?, centre(128)?, centre(256)?);
     let order = ((a - b) / (b - c)).abs().log2();
     if (order - 2.0).abs() > 0.3 {
         return Err(format!("observed order {order} (expected 2)"));
@@ -442,4 +446,45 @@ pub(super) fn starved_checks() -> Vec<Check> {
         justification: "the issue's 0.1 % mass balance; Gauss–Seidel to 1e-13",
         measure: starved_inlet,
     }]
+}
+
+/// The steady tire film of the parametric study at 30 mph, 1 mm of water, 24 × 24 cells.
+fn tire_steady() -> Result<
+    (
+        skid_solver::wet::TireFilm,
+        skid_solver::wet::coupled::FilmState,
+    ),
+    String,
+> {
+    use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
+    let t = skid_solver::wet::TireFilm::new(&skid_solver::test_problems::tire_film(
+        24,
+        30.0 * skid_solver::units::MPH,
+        1e-3,
+    ))
+    .map_err(|e| e.to_string())?;
+    let r = vec![0.0; t.len()];
+    let (s, _) = steady(&t, &r, &SteadySettings::default(), &mut Patterns::default())
+        .map_err(|e| e.to_string())?;
+    Ok((t, s))
+}
+
+/// |lift + contact load − W| / W of the steady tire film.
+fn tire_load_balance() -> Result<f64, String> {
+    let (t, s) = tire_steady()?;
+    let f = skid_solver::wet::forces::tire_forces(&t, &s, &vec![0.0; t.len()]);
+    Ok(rel(f.lift + f.contact_load, t.params.load))
+}
+
+/// Largest violation of the two complementarity conditions (in p_h and H_min units).
+fn tire_complementarity() -> Result<f64, String> {
+    let (t, s) = tire_steady()?;
+    let h = s.gap(&t, &vec![0.0; t.len()]);
+    let mut worst: f64 = 0.0;
+    for (k, hk) in h.iter().enumerate() {
+        let g = (hk - t.min_film) / t.min_film;
+        let (p, v, c) = (s.pressure[k], s.cavity[k], s.contact[k]);
+        worst = worst.max(-p).max(-v).max(-c).max(-g).max(p * v).max(c * g);
+    }
+    Ok(worst)
 }

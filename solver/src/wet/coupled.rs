@@ -1,0 +1,556 @@
+//! The coupled tire-film solve: pressure P, cavity fraction ϑ = 1 − θ, bed deflection W,
+//! solid-contact pressure C and rigid approach H0, converged together by a semismooth
+//! Newton method (issue #5: "converged together rather than by slow fixed-point
+//! relaxation").
+//!
+//! Equations, in the variables of [`TireFilm`] (gap $H = H_0 + S + W - R_r$):
+//!
+//! * **Mass** at interior nodes (eq. 3.10 with the JFO fill fraction, Elrod–Adams):
+//!   $\sum_{nb}\bar\varepsilon_f\,(P_{nb} - P_k)/\Delta^2 - \delta_X(\theta H)_k -
+//!   \sigma\,[(\theta H)_k - (\theta H)_k^{old}]/\Delta T = 0$, $\varepsilon = H^3/\lambda$,
+//!   $\bar\varepsilon_f$ the face average, δ_X the upwind (or second-order upwind) difference,
+//!   σ = 1 for a backward-Euler time step, 0 steady. The inlet column supplies
+//!   $\theta H = \min(H, 2D)$ (the standing water layer, starved inlet); P = 0 on the
+//!   boundary.
+//! * **Cavitation complementarity** $P \ge 0$, $\vartheta \ge 0$, $P\vartheta = 0$ as the
+//!   Fischer–Burmeister equation $\phi(P, \vartheta) = P + \vartheta - \sqrt{P^2 + \vartheta^2} = 0$
+//!   (Woloszynski, Podsiadlo & Stachowiak 2015, "Efficient solution of the Reynolds equation
+//!   with cavitation", Tribol. Lett. 58).
+//! * **Spring bed** at every node (finite volumes, free edges):
+//!   $\kappa\chi_k A_k W_k + \tau\sum_f (W_k - W_{nb})\,\ell_f/d_f = A_k (P_k + C_k)$,
+//!   the continuum $k_a\chi w - t_s\nabla^2 w = p + c$ (see `spring_bed.rs`).
+//! * **Solid contact** where the film would fall below $H_{min}$:
+//!   $\phi(C_k, (H_k - H_{min})/H_{min}) = 0$.
+//! * **Load balance** $\sum_k A_k (P_k + C_k) = 2\pi/3$ for H0 (a bordered row and column,
+//!   eliminated with two solves of the sparse LU).
+//!
+//! Every equation is scaled to be O(1) for an O(1) relative error: mass by ΔX/Q (Q the
+//! water supply flux or the film threshold flux), bed by 1/A_k, load by its target.
+//! Convergence: the max-norm of the scaled residual below the tolerance.
+
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
+use faer::Mat;
+
+use super::error::WetError;
+use super::tire::{FluxScheme, TireFilm};
+
+/// The unknowns of the coupled problem (dimensionless, row-major nodes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilmState {
+    /// P at the nodes (0 on the boundary).
+    pub pressure: Vec<f64>,
+    /// ϑ = 1 − θ, the cavity (unfilled) fraction.
+    pub cavity: Vec<f64>,
+    /// Bed deflection W (positive away from the pavement).
+    pub deflection: Vec<f64>,
+    /// Solid-contact pressure C.
+    pub contact: Vec<f64>,
+    /// Rigid approach H0.
+    pub approach: f64,
+}
+
+/// Newton settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonSettings {
+    /// Max-norm of the scaled residual at convergence.
+    pub tolerance: f64,
+    pub max_iterations: usize,
+}
+
+/// What a converged solve reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolveReport {
+    pub iterations: usize,
+    pub residual: f64,
+    pub history: Vec<f64>,
+}
+
+/// The time-step data of a transient solve: the previous flux θH and ΔT.
+#[derive(Debug, Clone, Copy)]
+pub struct Transient<'a> {
+    pub old_flux: &'a [f64],
+    pub dt: f64,
+}
+
+/// One system to solve: the problem, the pavement at this instant, λ (for continuation),
+/// and whether the film is on (off = dry contact: P = 0, ϑ = 0).
+#[derive(Debug, Clone, Copy)]
+pub struct System<'a> {
+    pub film: &'a TireFilm,
+    /// Dimensionless pavement height at the nodes.
+    pub roughness: &'a [f64],
+    pub lambda: f64,
+    pub transient: Option<Transient<'a>>,
+    pub film_on: bool,
+}
+
+/// Smoothing of the Fischer–Burmeister function: $\phi_\mu(a, b) = a + b - \sqrt{a^2 + b^2 + 2\mu^2}$
+/// vanishes on $a, b > 0$, $ab = \mu^2$ (Kanzow 1996, "Some noninterior continuation methods
+/// for linear complementarity problems", SIAM J. Matrix Anal. Appl. 17). With μ = 1e-6 the
+/// complementarity error ab = 1e-12 is far below every reported digit, and the function is
+/// smooth, so Newton does not stall on the kink when many nodes switch at once.
+pub const FB_SMOOTHING: f64 = 1e-4;
+
+/// Smoothed Fischer–Burmeister function and its partial derivatives.
+fn fb(a: f64, b: f64) -> (f64, f64, f64) {
+    let mu = FB_SMOOTHING;
+    let r = (a * a + b * b + 2.0 * mu * mu).sqrt();
+    if r < 1e-300 {
+        let c = 1.0 - std::f64::consts::FRAC_1_SQRT_2;
+        return (0.0, c, c);
+    }
+    (a + b - r, 1.0 - a / r, 1.0 - b / r)
+}
+
+impl FilmState {
+    /// Fill the cavity fraction by pure transport of the inlet supply along each row
+    /// (P = 0): θ = min(1, q/H) with q the inlet flux, a start for the film switch-on.
+    pub fn transported(mut self, t: &TireFilm, roughness: &[f64]) -> FilmState {
+        let (nxn, nyn) = t.grid.shape();
+        let h = self.gap(t, roughness);
+        for j in 0..nyn {
+            let q = h[j * nxn].min(t.supply);
+            for i in 0..nxn {
+                let k = j * nxn + i;
+                self.cavity[k] = if t.interior(i, j) {
+                    1.0 - (q / h[k]).min(1.0)
+                } else {
+                    0.0
+                };
+            }
+        }
+        self
+    }
+
+    /// The dry start: the contact of the foundation alone (no shear layer), with H0 found
+    /// by bisection so that the Winkler contact pressure $\kappa\chi\,(H_{min} - H_0 - S + R_r)^+$
+    /// carries the load; W takes up the penetration. The Newton solve then adds the shear
+    /// layer from a nearly right contact set (a start at one touching node would grow the
+    /// contact set one ring per iteration).
+    pub fn winkler_contact(t: &TireFilm, roughness: &[f64]) -> FilmState {
+        let n = t.len();
+        let pen = |h0: f64, k: usize| (t.min_film - h0 - t.shape[k] + roughness[k]).max(0.0);
+        let carried = |h0: f64| -> f64 {
+            (0..n)
+                .map(|k| t.area[k] * t.kappa * t.footprint[k] * pen(h0, k))
+                .sum()
+        };
+        let lowest = (0..n)
+            .filter(|&k| t.footprint[k] > 0.0)
+            .map(|k| t.shape[k] - roughness[k])
+            .fold(f64::INFINITY, f64::min);
+        // carried(h0) falls from +∞ to 0 at h0 = H_min − lowest
+        let mut hi = t.min_film - lowest;
+        let mut step = 1.0;
+        let mut lo = hi - step;
+        while carried(lo) < t.load && step < 1e12 {
+            step *= 2.0;
+            lo = hi - step;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if carried(mid) > t.load {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let h0 = 0.5 * (lo + hi);
+        let deflection: Vec<f64> = (0..n).map(|k| pen(h0, k)).collect();
+        let contact = (0..n)
+            .map(|k| t.kappa * t.footprint[k] * deflection[k])
+            .collect();
+        FilmState {
+            pressure: vec![0.0; n],
+            cavity: vec![0.0; n],
+            deflection,
+            contact,
+            approach: h0,
+        }
+    }
+
+    /// Film gap H at the nodes.
+    pub fn gap(&self, t: &TireFilm, roughness: &[f64]) -> Vec<f64> {
+        (0..t.len())
+            .map(|k| self.approach + t.shape[k] + self.deflection[k] - roughness[k])
+            .collect()
+    }
+
+    /// Couette flux θH at the nodes (the inlet column: the supply min(H, 2D)).
+    pub fn flux(&self, t: &TireFilm, roughness: &[f64]) -> Vec<f64> {
+        let (nxn, _) = t.grid.shape();
+        let h = self.gap(t, roughness);
+        (0..t.len())
+            .map(|k| {
+                if k.is_multiple_of(nxn) {
+                    h[k].min(t.supply)
+                } else {
+                    (1.0 - self.cavity[k]) * h[k]
+                }
+            })
+            .collect()
+    }
+}
+
+/// The Jacobian's sparsity, built once per grid: pairs in assembly order and the CSC
+/// structure with the argsort that maps assembly order onto it.
+pub struct Pattern {
+    symbolic: SymbolicSparseColMat<usize>,
+    argsort: faer::sparse::Argsort<usize>,
+    lu: SymbolicLu<usize>,
+    entries: usize,
+}
+
+/// Residual (scaled), Jacobian values in assembly order, the H0 column and the load row.
+struct Linearised {
+    residual: Vec<f64>,
+    /// Round-off floor of each scaled residual: 8ε times the sum of the magnitudes of the
+    /// terms that make it up (a residual below it carries no information).
+    floor: Vec<f64>,
+    load_residual: f64,
+    values: Vec<f64>,
+    pairs: Vec<Pair<usize, usize>>,
+    approach_column: Vec<f64>,
+    load_row: Vec<f64>,
+}
+
+const FIELDS: usize = 4;
+
+fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
+    let t = sys.film;
+    let (nxn, nyn) = t.grid.shape();
+    let n = t.len();
+    let (dx, dy) = (t.grid.dx(), t.grid.dy());
+    let lam = sys.lambda;
+    // The film terms see the gap floored at H_min/10 (a Newton iterate may dip below the
+    // threshold before the contact complementarity pushes it back; at convergence H ≥ H_min
+    // and the floor is inactive). `dh_on` zeroes the derivative below the floor.
+    let floor = 0.1 * t.min_film;
+    let h_true = s.gap(t, sys.roughness);
+    let h: Vec<f64> = h_true.iter().map(|v| v.max(floor)).collect();
+    let dh_on: Vec<f64> = h_true
+        .iter()
+        .map(|v| if *v > floor { 1.0 } else { 0.0 })
+        .collect();
+    let q_scale = t.supply.min(t.min_film.max(1e-300) * 10.0).max(t.min_film);
+    let mass_scale = dx / q_scale;
+    // pressure scale of the complementarity: P grows with λ (1 at the target λ)
+    let p_ref = (lam / t.lambda).min(1.0);
+    let mut res = vec![0.0; FIELDS * n];
+    let mut floor_r = vec![0.0; FIELDS * n];
+    let mut vals: Vec<f64> = Vec::new();
+    let mut pairs: Vec<Pair<usize, usize>> = Vec::new();
+    let mut col_h0 = vec![0.0; FIELDS * n];
+    let mut row_load = vec![0.0; FIELDS * n];
+    let mut push = |r: usize, c: usize, v: f64, vals: &mut Vec<f64>| {
+        if jacobian {
+            pairs.push(Pair::new(r, c));
+            vals.push(v);
+        }
+    };
+    let id = |i: usize, j: usize| j * nxn + i;
+    // flux and its derivatives at a node
+    let flux = |k: usize| -> (f64, f64, f64) {
+        // (q, dq/dϑ, dq/dH)
+        if k.is_multiple_of(nxn) {
+            if h[k] < t.supply {
+                (h[k], 0.0, 1.0)
+            } else {
+                (t.supply, 0.0, 0.0)
+            }
+        } else {
+            ((1.0 - s.cavity[k]) * h[k], -h[k], 1.0 - s.cavity[k])
+        }
+    };
+    let up_coeffs = |i: usize| -> &'static [f64] {
+        match t.params.scheme {
+            FluxScheme::Upwind => &[1.0, -1.0],
+            FluxScheme::Upwind2 if i >= 2 => &[1.5, -2.0, 0.5],
+            FluxScheme::Upwind2 => &[1.0, -1.0],
+        }
+    };
+    for j in 0..nyn {
+        for i in 0..nxn {
+            let k = id(i, j);
+            let (rp, rv, rw, rc) = (FIELDS * k, FIELDS * k + 1, FIELDS * k + 2, FIELDS * k + 3);
+            // --- mass and cavitation rows
+            if t.interior(i, j) && sys.film_on {
+                let mut m = 0.0;
+                let mut mag = 0.0;
+                // dM/dH at k, E, W, N, S, WW (accumulated, then mapped to W and H0)
+                let mut dh: [(usize, f64); 6] = [(k, 0.0); 6];
+                let mut dp_diag = 0.0;
+                let nbs = [
+                    (id(i + 1, j), dx * dx),
+                    (id(i - 1, j), dx * dx),
+                    (id(i, j + 1), dy * dy),
+                    (id(i, j - 1), dy * dy),
+                ];
+                let eps_k = h[k].powi(3) / lam;
+                for (slot, &(nb, d2)) in nbs.iter().enumerate() {
+                    let e = 0.5 * (eps_k + h[nb].powi(3) / lam);
+                    let dpres = s.pressure[nb] - s.pressure[k];
+                    m += e * dpres / d2;
+                    mag += e * (s.pressure[nb].abs() + s.pressure[k].abs()) / d2;
+                    dp_diag -= e / d2;
+                    dh[0].1 += 1.5 * h[k] * h[k] / lam * dpres / d2;
+                    dh[slot + 1] = (nb, 1.5 * h[nb] * h[nb] / lam * dpres / d2);
+                    push(rp, FIELDS * nb, mass_scale * e / d2, &mut vals);
+                }
+                push(rp, rp, mass_scale * dp_diag, &mut vals);
+                // wedge (Couette) term
+                let cs = up_coeffs(i);
+                let mut dvar: [(usize, f64); 3] = [(k, 0.0); 3];
+                for (o, &c) in cs.iter().enumerate() {
+                    let kk = id(i - o, j);
+                    let (q, dqv, dqh) = flux(kk);
+                    m -= c * q / dx;
+                    mag += (c * q / dx).abs();
+                    dvar[o] = (kk, -c * dqv / dx);
+                    if o == 0 {
+                        dh[0].1 -= c * dqh / dx;
+                    } else if o == 1 {
+                        dh[2].1 -= c * dqh / dx; // (i−1, j) is slot 2
+                    } else {
+                        dh[5] = (kk, -c * dqh / dx);
+                    }
+                }
+                if let Some(tr) = sys.transient {
+                    let (q, dqv, dqh) = flux(k);
+                    m -= (q - tr.old_flux[k]) / tr.dt;
+                    mag += (q.abs() + tr.old_flux[k].abs()) / tr.dt;
+                    dvar[0].1 -= dqv / tr.dt;
+                    dh[0].1 -= dqh / tr.dt;
+                }
+                let used = cs.len();
+                for &(kk, v) in dvar.iter().take(used) {
+                    push(rp, FIELDS * kk + 1, mass_scale * v, &mut vals);
+                }
+                let slots = if used == 3 { 6 } else { 5 };
+                let mut sum_dh = 0.0;
+                for &(kk, v) in dh.iter().take(slots) {
+                    let v = v * dh_on[kk];
+                    push(rp, FIELDS * kk + 2, mass_scale * v, &mut vals);
+                    sum_dh += v;
+                }
+                col_h0[rp] = mass_scale * sum_dh;
+                res[rp] = mass_scale * m;
+                floor_r[rp] = 8.0 * f64::EPSILON * mass_scale * mag;
+                let (phi, da, db) = fb(s.pressure[k] / p_ref, s.cavity[k]);
+                res[rv] = phi;
+                push(rv, rp, da / p_ref, &mut vals);
+                push(rv, rv, db, &mut vals);
+            } else {
+                res[rp] = s.pressure[k];
+                push(rp, rp, 1.0, &mut vals);
+                res[rv] = s.cavity[k];
+                push(rv, rv, 1.0, &mut vals);
+            }
+            // --- spring bed row (scaled by 1/A_k)
+            let ak = t.area[k];
+            let wyf = |jj: usize| if jj == 0 || jj == nyn - 1 { 0.5 } else { 1.0 };
+            let wxf = |ii: usize| if ii == 0 || ii == nxn - 1 { 0.5 } else { 1.0 };
+            let mut diag = t.kappa * t.footprint[k] * ak;
+            let mut b = diag * s.deflection[k] - ak * (s.pressure[k] + s.contact[k]);
+            let mut links: [(usize, f64); 4] = [(k, 0.0); 4];
+            let mut nl = 0;
+            if i + 1 < nxn {
+                links[nl] = (id(i + 1, j), t.tau * dy * wyf(j) / dx);
+                nl += 1;
+            }
+            if i > 0 {
+                links[nl] = (id(i - 1, j), t.tau * dy * wyf(j) / dx);
+                nl += 1;
+            }
+            if j + 1 < nyn {
+                links[nl] = (id(i, j + 1), t.tau * dx * wxf(i) / dy);
+                nl += 1;
+            }
+            if j > 0 {
+                links[nl] = (id(i, j - 1), t.tau * dx * wxf(i) / dy);
+                nl += 1;
+            }
+            for &(nb, c) in links.iter().take(nl) {
+                b += c * (s.deflection[k] - s.deflection[nb]);
+                diag += c;
+                push(rw, FIELDS * nb + 2, -c / ak, &mut vals);
+            }
+            push(rw, rw, diag / ak, &mut vals);
+            push(rw, rp, -1.0, &mut vals);
+            push(rw, rc, -1.0, &mut vals);
+            res[rw] = b / ak;
+            // --- contact row
+            let g = (h_true[k] - t.min_film) / t.min_film;
+            let (phi, da, db) = fb(s.contact[k], g);
+            res[rc] = phi;
+            push(rc, rc, da, &mut vals);
+            push(rc, rw, db / t.min_film, &mut vals);
+            col_h0[rc] = db / t.min_film;
+            // --- load row
+            row_load[rp] = ak / t.load;
+            row_load[rc] = ak / t.load;
+        }
+    }
+    let total: f64 = (0..n)
+        .map(|k| t.area[k] * (s.pressure[k] + s.contact[k]))
+        .sum();
+    Linearised {
+        residual: res,
+        floor: floor_r,
+        load_residual: total / t.load - 1.0,
+        values: vals,
+        pairs,
+        approach_column: col_h0,
+        load_row: row_load,
+    }
+}
+
+impl std::fmt::Debug for Pattern {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Pattern")
+            .field("entries", &self.entries)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Pattern {
+    fn new(lin: &Linearised, n: usize) -> Result<Pattern, WetError> {
+        let sing = |e: String| WetError::Singular { reason: e };
+        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &lin.pairs)
+            .map_err(|e| sing(format!("{e:?}")))?;
+        let lu = SymbolicLu::try_new(symbolic.as_ref()).map_err(|e| sing(format!("{e:?}")))?;
+        Ok(Pattern {
+            symbolic,
+            argsort,
+            lu,
+            entries: lin.values.len(),
+        })
+    }
+}
+
+fn max_norm(lin: &Linearised) -> f64 {
+    lin.residual
+        .iter()
+        .fold(lin.load_residual.abs(), |m, v| m.max(v.abs()))
+}
+
+/// Every scaled residual below the tolerance or its own round-off floor.
+fn converged(lin: &Linearised, tol: f64) -> bool {
+    lin.load_residual.abs() <= tol
+        && lin
+            .residual
+            .iter()
+            .zip(&lin.floor)
+            .all(|(r, f)| r.abs() <= tol.max(*f))
+}
+
+/// Newton step (dx over the 4n unknowns, dH0) from a linearisation.
+fn newton_step(lin: &Linearised, pat: &Pattern) -> Result<(Vec<f64>, f64), WetError> {
+    let sing = |e: String| WetError::Singular { reason: e };
+    let n = lin.residual.len();
+    if lin.values.len() != pat.entries {
+        return Err(sing("Jacobian pattern changed between iterations".into()));
+    }
+    let a = SparseColMat::new_from_argsort(pat.symbolic.clone(), &pat.argsort, &lin.values)
+        .map_err(|e| sing(format!("{e:?}")))?;
+    let lu = Lu::try_new_with_symbolic(pat.lu.clone(), a.as_ref())
+        .map_err(|e| sing(format!("{e:?}")))?;
+    let rhs = Mat::from_fn(n, 2, |i, c| {
+        if c == 0 {
+            -lin.residual[i]
+        } else {
+            lin.approach_column[i]
+        }
+    });
+    let sol = faer::prelude::Solve::solve(&lu, rhs);
+    let cy: f64 = (0..n).map(|i| lin.load_row[i] * sol[(i, 0)]).sum();
+    let cz: f64 = (0..n).map(|i| lin.load_row[i] * sol[(i, 1)]).sum();
+    if !(cz.abs() > 0.0 && cz.is_finite()) {
+        return Err(sing(format!(
+            "load balance insensitive to the approach (c·A⁻¹b = {cz:e})"
+        )));
+    }
+    let dh0 = (lin.load_residual + cy) / cz;
+    let dx: Vec<f64> = (0..n).map(|i| sol[(i, 0)] - sol[(i, 1)] * dh0).collect();
+    if dx.iter().any(|v| !v.is_finite()) || !dh0.is_finite() {
+        return Err(sing("non-finite Newton step".into()));
+    }
+    Ok((dx, dh0))
+}
+
+fn apply(s: &FilmState, dx: &[f64], dh0: f64, alpha: f64) -> FilmState {
+    let mut out = s.clone();
+    for k in 0..s.pressure.len() {
+        out.pressure[k] += alpha * dx[FIELDS * k];
+        out.cavity[k] += alpha * dx[FIELDS * k + 1];
+        out.deflection[k] += alpha * dx[FIELDS * k + 2];
+        out.contact[k] += alpha * dx[FIELDS * k + 3];
+    }
+    out.approach += alpha * dh0;
+    out
+}
+
+/// Solve one system by semismooth Newton with an Armijo line search on ½‖F‖². `pattern` is built on first use and reused.
+pub fn solve(
+    sys: &System,
+    start: &FilmState,
+    settings: &NewtonSettings,
+    pattern: &mut Option<Pattern>,
+    stage: &'static str,
+    step: usize,
+) -> Result<(FilmState, SolveReport), WetError> {
+    let mut s = start.clone();
+    let mut history = Vec::new();
+    let mut lin = assemble(sys, &s, true);
+    for it in 0..=settings.max_iterations {
+        let r = max_norm(&lin);
+        history.push(r);
+        if converged(&lin, settings.tolerance) {
+            return Ok((
+                s,
+                SolveReport {
+                    iterations: it,
+                    residual: r,
+                    history,
+                },
+            ));
+        }
+        if it == settings.max_iterations || !r.is_finite() {
+            break;
+        }
+        if pattern.is_none() {
+            *pattern = Some(Pattern::new(&lin, lin.residual.len())?);
+        }
+        let (dx, dh0) = newton_step(&lin, pattern.as_ref().expect("built above"))?;
+        let merit = |l: &Linearised| {
+            0.5 * (l.residual.iter().map(|v| v * v).sum::<f64>() + l.load_residual.powi(2))
+        };
+        let f0 = merit(&lin);
+        let mut alpha = 1.0;
+        let mut accepted = None;
+        for _ in 0..30 {
+            let trial = apply(&s, &dx, dh0, alpha);
+            let tl = assemble(sys, &trial, false);
+            let f1 = merit(&tl);
+            if f1.is_finite() && f1 <= (1.0 - 1e-4 * alpha) * f0 {
+                accepted = Some(trial);
+                break;
+            }
+            alpha *= 0.5;
+        }
+        // A semismooth merit may not decrease near a kink: take the smallest step tried
+        // rather than stall (the next linearisation sees the new active set).
+        s = accepted.unwrap_or_else(|| apply(&s, &dx, dh0, alpha));
+        lin = assemble(sys, &s, true);
+    }
+    let residual = *history.last().unwrap_or(&f64::NAN);
+    Err(WetError::NotConverged {
+        stage,
+        step,
+        lambda: sys.lambda,
+        iterations: history.len().saturating_sub(1),
+        residual,
+        history,
+    })
+}

@@ -1,0 +1,257 @@
+//! The tire film problem (dissertation §3.3–3.4) set up in the dissertation's
+//! non-dimensional variables: grid, undeformed tire surface, spring-bed coefficients,
+//! water supply and load, all through one [`Scales`].
+//!
+//! Tire frame, locked wheel: the tire surface is at rest, the pavement and its water move
+//! at the sliding speed V in +x, so the water enters at the front edge x = −inlet. Film
+//! gap $h = h_0 + s(x) + w(x, y) - r(x, y, t)$ with the undeformed tire surface
+//! $s = x^2/(2R)$ (flat across), the spring-bed deflection w and the pavement height r.
+//!
+//! Scales. The spring-bed tire has no elastic modulus, so the Hertzian scales of eqs.
+//! 3.6–3.9 (with the correct constants, $a^3 = 3FR/(2E')$, $p_h = 3F/(2\pi a^2)$) are taken
+//! with the E′ whose Hertz half-width is half the nominal patch length, $a = L/2$,
+//! $E' = 3FR/(2a^3)$: the nominal patch is then $|X| \le 1$ and the load balance reads
+//! $\iint (P + C)\,dX\,dY = 2\pi/3$.
+
+use super::error::WetError;
+use super::reynolds::Grid;
+use super::scales::Scales;
+use super::spring_bed::SpringBed;
+
+/// Wedge (Couette-flux) discretisation of the tire film with cavitation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FluxScheme {
+    /// $(q_i - q_{i-1})/\Delta X$, first order (dissertation eq. 3.10).
+    Upwind,
+    /// $(3q_i - 4q_{i-1} + q_{i-2})/(2\Delta X)$, second-order upwind (first order in the
+    /// first interior column). Central differences are not offered for the tire film: they
+    /// oscillate at the cavitation front where θH has a kink.
+    Upwind2,
+}
+
+/// Physical inputs of one tire-film solve (SI units).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TireFilmParams {
+    /// Wheel load F (N).
+    pub load: f64,
+    /// Tire radius R (m).
+    pub radius: f64,
+    /// Contact width B (m): the film domain across, ambient pressure at its edges.
+    pub width: f64,
+    /// Nominal patch length L (m): the length scale a = L/2 and the spring-bed footprint.
+    pub patch_length: f64,
+    /// The spring bed (foundation over the nominal patch, shear layer everywhere).
+    pub bed: SpringBed,
+    /// Sliding speed V (m/s).
+    pub speed: f64,
+    /// Water viscosity η (Pa·s).
+    pub viscosity: f64,
+    /// Standing water depth d (m): supplies the flux V·d at the inlet.
+    pub water_depth: f64,
+    /// Film threshold h_min (m): below it the pavement carries load as solid contact.
+    pub min_film: f64,
+    /// Distance from the patch centre to the domain inlet (front edge) (m).
+    pub inlet: f64,
+    /// Distance from the patch centre to the domain outlet (rear edge) (m).
+    pub outlet: f64,
+    /// Cells along x.
+    pub cells_x: usize,
+    /// Cells across.
+    pub cells_y: usize,
+    pub scheme: FluxScheme,
+}
+
+/// The dimensionless problem.
+#[derive(Debug, Clone)]
+pub struct TireFilm {
+    pub params: TireFilmParams,
+    pub scales: Scales,
+    pub grid: Grid,
+    /// Undeformed tire surface S = X²/2 at the nodes (row-major).
+    pub shape: Vec<f64>,
+    /// Fraction of each node's control volume inside the nominal patch |X| ≤ 1
+    /// (where the bed's foundation acts).
+    pub footprint: Vec<f64>,
+    /// Control-volume area of each node (dimensionless; halved on edges).
+    pub area: Vec<f64>,
+    /// λ = 6ηu_sR²/(a³p_h).
+    pub lambda: f64,
+    /// Foundation κ = k_a a²/(R p_h).
+    pub kappa: f64,
+    /// Shear layer τ = t_s/(R p_h).
+    pub tau: f64,
+    /// Dimensionless water supply 2D = 2 d R/a²: the inlet flux θH is min(H, 2D).
+    pub supply: f64,
+    /// Dimensionless film threshold H_min.
+    pub min_film: f64,
+    /// Load in the load balance, F/(p_h a²) = 2π/3.
+    pub load: f64,
+}
+
+fn positive(parameter: &'static str, value: f64) -> Result<(), WetError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(WetError::InvalidInput {
+            parameter,
+            value,
+            allowed: "a finite value > 0".into(),
+        })
+    }
+}
+
+impl TireFilm {
+    /// Build the dimensionless problem; every input is checked.
+    pub fn new(params: &TireFilmParams) -> Result<TireFilm, WetError> {
+        let p = params;
+        for (n, v) in [
+            ("load", p.load),
+            ("radius", p.radius),
+            ("width", p.width),
+            ("patch_length", p.patch_length),
+            ("speed", p.speed),
+            ("viscosity", p.viscosity),
+            ("water_depth", p.water_depth),
+            ("min_film", p.min_film),
+            ("inlet", p.inlet),
+            ("outlet", p.outlet),
+            ("bed.foundation", p.bed.foundation),
+        ] {
+            positive(n, v)?;
+        }
+        if !(p.bed.tension.is_finite() && p.bed.tension >= 0.0) {
+            return Err(WetError::InvalidInput {
+                parameter: "bed.tension",
+                value: p.bed.tension,
+                allowed: "a finite value >= 0".into(),
+            });
+        }
+        if p.cells_x < 4 || p.cells_y < 2 {
+            return Err(WetError::InvalidInput {
+                parameter: "cells",
+                value: p.cells_x.min(p.cells_y) as f64,
+                allowed: "at least 4 cells along and 2 across".into(),
+            });
+        }
+        let a = 0.5 * p.patch_length;
+        let r = p.radius;
+        let scales = Scales {
+            a,
+            r,
+            p_h: 3.0 * p.load / (2.0 * std::f64::consts::PI * a * a),
+            u_s: p.speed,
+            eta: p.viscosity,
+        };
+        let half_b = 0.5 * p.width / a;
+        let grid = Grid {
+            nx: p.cells_x,
+            ny: p.cells_y,
+            x0: -p.inlet / a,
+            x1: p.outlet / a,
+            y0: -half_b,
+            y1: half_b,
+        };
+        let (nxn, nyn) = grid.shape();
+        let (dx, dy) = (grid.dx(), grid.dy());
+        let mut shape = Vec::with_capacity(nxn * nyn);
+        let mut footprint = Vec::with_capacity(nxn * nyn);
+        let mut area = Vec::with_capacity(nxn * nyn);
+        for j in 0..nyn {
+            let wy = if j == 0 || j == nyn - 1 { 0.5 } else { 1.0 };
+            for i in 0..nxn {
+                let x = grid.x(i);
+                let wx = if i == 0 || i == nxn - 1 { 0.5 } else { 1.0 };
+                shape.push(0.5 * x * x);
+                // control volume [lo, hi] along x, clipped to the domain
+                let lo = if i == 0 { x } else { x - 0.5 * dx };
+                let hi = if i == nxn - 1 { x } else { x + 0.5 * dx };
+                let inside = (hi.min(1.0) - lo.max(-1.0)).max(0.0);
+                footprint.push(if hi > lo { inside / (hi - lo) } else { 0.0 });
+                area.push(wx * wy * dx * dy);
+            }
+        }
+        let gap = scales.gap();
+        Ok(TireFilm {
+            lambda: scales.lambda(),
+            kappa: p.bed.foundation * a * a / (r * scales.p_h),
+            tau: p.bed.tension / (r * scales.p_h),
+            supply: 2.0 * p.water_depth / gap,
+            min_film: p.min_film / gap,
+            load: p.load / (scales.p_h * a * a),
+            params: p.clone(),
+            scales,
+            grid,
+            shape,
+            footprint,
+            area,
+        })
+    }
+
+    /// Nodes per row and rows.
+    pub fn shape_nodes(&self) -> (usize, usize) {
+        self.grid.shape()
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.shape.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.shape.is_empty()
+    }
+
+    /// Whether node (i, j) carries the Reynolds unknowns (P = 0 on the boundary).
+    pub fn interior(&self, i: usize, j: usize) -> bool {
+        let (nxn, nyn) = self.grid.shape();
+        i > 0 && i + 1 < nxn && j > 0 && j + 1 < nyn
+    }
+
+    /// Dimensionless pavement height R·r/a² from heights in metres.
+    pub fn roughness(&self, r: &[f64]) -> Vec<f64> {
+        let g = self.scales.gap();
+        r.iter().map(|v| v / g).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub fn params() -> TireFilmParams {
+        TireFilmParams {
+            load: 4850.0,
+            radius: 0.35,
+            width: 0.08,
+            patch_length: 0.18,
+            bed: SpringBed::dissertation(172e3, 0.18, 0.08),
+            speed: 13.4,
+            viscosity: 1e-3,
+            water_depth: 1e-3,
+            min_film: 1e-5,
+            inlet: 0.09,
+            outlet: 0.09,
+            cells_x: 40,
+            cells_y: 10,
+            scheme: FluxScheme::Upwind,
+        }
+    }
+
+    #[test]
+    fn load_and_footprint_are_exact_on_any_grid() {
+        for (nx, ny) in [(40, 10), (37, 7)] {
+            let mut p = params();
+            p.inlet = 0.13;
+            p.cells_x = nx;
+            p.cells_y = ny;
+            let t = TireFilm::new(&p).unwrap();
+            assert!((t.load - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-14);
+            // Σ χ A = the nominal patch area in units of a²: 2 × B/a
+            let patch: f64 = t.footprint.iter().zip(&t.area).map(|(c, a)| c * a).sum();
+            assert!((patch - 2.0 * 0.08 / 0.09).abs() < 1e-12, "{patch}");
+            let total: f64 = t.area.iter().sum();
+            let domain = (t.grid.x1 - t.grid.x0) * (t.grid.y1 - t.grid.y0);
+            assert!((total - domain).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,304 @@
+//! Transient tire film over a moving rough pavement (dissertation §3.4.2): the pavement
+//! moves one grid spacing per time step, Δt = Δx/V (ΔT = ΔX/2 in T = t·u_s/(2a)), each step
+//! a backward-Euler Newton solve of the coupled system warm-started from the last. The run
+//! starts from the steady film over the pavement frozen at t = 0; forces are averaged
+//! once the pavement has crossed the domain once (the start-up transient has left), with a
+//! batch-means standard error of the average.
+
+use super::coupled::{solve, FilmState, NewtonSettings, Pattern, System, Transient};
+use super::error::WetError;
+use super::forces::{tire_forces, TireForces};
+use super::steady::{steady, Patterns, SteadySettings};
+use super::tire::TireFilm;
+
+/// A pavement strip under the tire, dimensionless heights on the film grid's spacing:
+/// `columns` = nodes per row + steps, row-major, the pavement moving in +x: node i sees
+/// column `i + steps − n` at step n.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Strip {
+    pub columns: usize,
+    pub heights: Vec<f64>,
+}
+
+impl Strip {
+    /// The pavement under the film's nodes at step `n` of `steps`.
+    pub fn at(&self, t: &TireFilm, steps: usize, n: usize) -> Vec<f64> {
+        let (nxn, nyn) = t.grid.shape();
+        let mut out = Vec::with_capacity(nxn * nyn);
+        for j in 0..nyn {
+            for i in 0..nxn {
+                out.push(self.heights[j * self.columns + i + steps - n]);
+            }
+        }
+        out
+    }
+}
+
+/// Settings of a transient run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransientSettings {
+    pub steps: usize,
+    /// First averaged step (default: one crossing of the domain, the cells along x).
+    pub average_from: usize,
+    pub steady: SteadySettings,
+    pub newton: NewtonSettings,
+    /// Sub-step halvings allowed when a step does not converge.
+    pub max_halvings: usize,
+}
+
+/// Time-averaged forces with their batch-means standard errors (N; film in m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Averaged {
+    pub mean: TireForces,
+    pub std_error: TireForces,
+    pub samples: usize,
+}
+
+/// What a transient run returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransientRun {
+    pub averaged: Averaged,
+    /// Forces at every step (index 0: the steady start).
+    pub history: Vec<TireForces>,
+    /// Newton iterations per step (index 0: the steady solve's total).
+    pub iterations: Vec<usize>,
+    /// Steps that needed sub-stepping.
+    pub substepped: usize,
+    pub final_state: FilmState,
+    /// The pavement under the nodes at the last step.
+    pub final_roughness: Vec<f64>,
+}
+
+#[allow(clippy::too_many_arguments)] // one recursive time step: the problem, both pavements, the step, and its bookkeeping
+fn step(
+    t: &TireFilm,
+    state: &FilmState,
+    r_old: &[f64],
+    r_new: &[f64],
+    dt: f64,
+    settings: &TransientSettings,
+    pattern: &mut Option<Pattern>,
+    n: usize,
+    depth: usize,
+    substeps: &mut usize,
+) -> Result<(FilmState, usize), WetError> {
+    let old_flux = state.flux(t, r_old);
+    // The previous state is the start; where the pavement now reaches above the film
+    // threshold the floored gap keeps the film terms defined and the contact
+    // complementarity takes the load.
+    let start = state.clone();
+    let sys = System {
+        film: t,
+        roughness: r_new,
+        lambda: t.lambda,
+        transient: Some(Transient {
+            old_flux: &old_flux,
+            dt,
+        }),
+        film_on: true,
+    };
+    match solve(&sys, &start, &settings.newton, pattern, "transient", n) {
+        Ok((s, rep)) => Ok((s, rep.iterations)),
+        Err(e) if depth < settings.max_halvings => {
+            let _ = e;
+            *substeps += 1;
+            let mid: Vec<f64> = r_old
+                .iter()
+                .zip(r_new)
+                .map(|(a, b)| 0.5 * (a + b))
+                .collect();
+            let (s1, i1) = step(
+                t,
+                state,
+                r_old,
+                &mid,
+                0.5 * dt,
+                settings,
+                pattern,
+                n,
+                depth + 1,
+                substeps,
+            )?;
+            let (s2, i2) = step(
+                t,
+                &s1,
+                &mid,
+                r_new,
+                0.5 * dt,
+                settings,
+                pattern,
+                n,
+                depth + 1,
+                substeps,
+            )?;
+            Ok((s2, i1 + i2))
+        }
+        Err(e) => Err(e),
+    }
+}
+
+fn average(history: &[TireForces]) -> Averaged {
+    let n = history.len();
+    let pick: [fn(&TireForces) -> f64; 5] = [
+        |f| f.lift,
+        |f| f.contact_load,
+        |f| f.viscous_drag,
+        |f| f.pressure_drag,
+        |f| f.min_film,
+    ];
+    let mut mean = [0.0; 5];
+    let mut se = [0.0; 5];
+    let batches = 10.min(n.max(1));
+    for (q, g) in pick.iter().enumerate() {
+        let m = history.iter().map(g).sum::<f64>() / n as f64;
+        mean[q] = m;
+        if batches >= 2 {
+            let size = n / batches;
+            let bm: Vec<f64> = (0..batches)
+                .map(|b| history[b * size..(b + 1) * size].iter().map(g).sum::<f64>() / size as f64)
+                .collect();
+            let bmean = bm.iter().sum::<f64>() / batches as f64;
+            let var = bm.iter().map(|v| (v - bmean).powi(2)).sum::<f64>() / (batches - 1) as f64;
+            se[q] = (var / batches as f64).sqrt();
+        }
+    }
+    let mk = |v: [f64; 5]| TireForces {
+        lift: v[0],
+        contact_load: v[1],
+        viscous_drag: v[2],
+        pressure_drag: v[3],
+        min_film: v[4],
+    };
+    Averaged {
+        mean: mk(mean),
+        std_error: mk(se),
+        samples: n,
+    }
+}
+
+/// Run `settings.steps` time steps over `strip`.
+pub fn transient(
+    t: &TireFilm,
+    strip: &Strip,
+    settings: &TransientSettings,
+) -> Result<TransientRun, WetError> {
+    let (nxn, nyn) = t.grid.shape();
+    if strip.columns != nxn + settings.steps || strip.heights.len() != strip.columns * nyn {
+        return Err(WetError::InvalidInput {
+            parameter: "strip",
+            value: strip.columns as f64,
+            allowed: format!(
+                "{} columns ({} nodes per row + {} steps) × {nyn} rows",
+                nxn + settings.steps,
+                nxn,
+                settings.steps
+            ),
+        });
+    }
+    if settings.steps <= settings.average_from {
+        return Err(WetError::InvalidInput {
+            parameter: "steps",
+            value: settings.steps as f64,
+            allowed: format!(
+                "more than the {} start-up steps that are not averaged",
+                settings.average_from
+            ),
+        });
+    }
+    let mut patterns = Patterns::default();
+    let r0 = strip.at(t, settings.steps, 0);
+    let (mut state, rep) = steady(t, &r0, &settings.steady, &mut patterns)?;
+    let mut history = vec![tire_forces(t, &state, &r0)];
+    let mut iterations = vec![rep.iterations];
+    let mut substepped = 0;
+    let dt = 0.5 * t.grid.dx();
+    let mut r_old = r0;
+    for n in 1..=settings.steps {
+        let r_new = strip.at(t, settings.steps, n);
+        let (s, its) = step(
+            t,
+            &state,
+            &r_old,
+            &r_new,
+            dt,
+            settings,
+            &mut patterns.wet,
+            n,
+            0,
+            &mut substepped,
+        )?;
+        state = s;
+        history.push(tire_forces(t, &state, &r_new));
+        iterations.push(its);
+        r_old = r_new;
+    }
+    Ok(TransientRun {
+        averaged: average(&history[settings.average_from + 1..]),
+        history,
+        iterations,
+        substepped,
+        final_state: state,
+        final_roughness: r_old,
+    })
+}
+
+impl Strip {
+    /// Sample a pavement surface (m) bilinearly on the film grid's spacing for a run of
+    /// `steps`: `columns` = nodes per row + steps. A 1-D profile is extruded across the
+    /// width (it carries no across information); the surface wraps periodically where the
+    /// run is longer or wider than it. Heights are taken about their mean and made
+    /// dimensionless (R·r/a²). Dropouts (NaN) are an error: the film needs a complete
+    /// surface.
+    pub fn from_surface(
+        surface: &crate::surface::Surface,
+        t: &TireFilm,
+        steps: usize,
+    ) -> Result<Strip, WetError> {
+        use crate::surface::Surface;
+        let (nxn, nyn) = t.grid.shape();
+        let columns = nxn + steps;
+        let (hx, hy) = (t.grid.dx() * t.scales.a, t.grid.dy() * t.scales.a);
+        let (zs, nx, ny, d): (&[f64], usize, usize, f64) = match surface {
+            Surface::Profile(p) => (&p.z, p.z.len(), 1, p.dx),
+            Surface::Field(f) => (&f.z, f.nx, f.ny, f.dx),
+        };
+        if nx < 2 {
+            return Err(WetError::InvalidInput {
+                parameter: "pavement samples",
+                value: nx as f64,
+                allowed: "at least 2 samples along x".into(),
+            });
+        }
+        let mean = zs.iter().sum::<f64>() / zs.len() as f64;
+        if !mean.is_finite() {
+            return Err(WetError::InvalidInput {
+                parameter: "pavement height",
+                value: mean,
+                allowed: "finite heights (fill dropouts before the wet model)".into(),
+            });
+        }
+        let at = |i: usize, j: usize| zs[(j % ny) * nx + (i % nx)];
+        let mut heights = Vec::with_capacity(columns * nyn);
+        for j in 0..nyn {
+            let yf = if ny == 1 { 0.0 } else { j as f64 * hy / d };
+            let (j0, fy) = (yf.floor() as usize, yf - yf.floor());
+            for c in 0..columns {
+                let xf = c as f64 * hx / d;
+                let (i0, fx) = (xf.floor() as usize, xf - xf.floor());
+                let z = (1.0 - fy) * ((1.0 - fx) * at(i0, j0) + fx * at(i0 + 1, j0))
+                    + fy * ((1.0 - fx) * at(i0, j0 + 1) + fx * at(i0 + 1, j0 + 1));
+                heights.push((z - mean) / t.scales.gap());
+            }
+        }
+        Ok(Strip { columns, heights })
+    }
+
+    /// A smooth pavement (r = 0).
+    pub fn smooth(t: &TireFilm, steps: usize) -> Strip {
+        let (nxn, nyn) = t.grid.shape();
+        Strip {
+            columns: nxn + steps,
+            heights: vec![0.0; (nxn + steps) * nyn],
+        }
+    }
+}

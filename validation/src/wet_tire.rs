@@ -1,0 +1,287 @@
+//! The wet model on the tire (`numerics.wet.geometry: tire`, dissertation ch. 3): the
+//! coupled film – spring bed – load balance solve at each scene speed, steady over a
+//! smooth pavement (`steps: 0` or `roughness: false`) or transient over the scene's
+//! pavement moving one cell per step (§3.4.2). Writes `wet.csv` (the columns, one
+//! row per speed) and `wet_field.csv` (the film at the end of the run).
+
+use rayon::prelude::*;
+use skid_solver::surface::Surface;
+use skid_solver::wet::coupled::{FilmState, NewtonSettings};
+use skid_solver::wet::forces::{tire_forces, TireForces};
+use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
+use skid_solver::wet::transient::{transient, Strip, TransientSettings};
+use skid_solver::wet::{FluxScheme, SpringBed, TireFilm, TireFilmParams, WetError};
+use skid_spec::Scene;
+
+use crate::table::{Cell, Table};
+
+/// One speed's result.
+#[derive(Debug, Clone)]
+pub struct WetPoint {
+    pub speed: f64,
+    /// Time-averaged (transient) or steady forces; `None` if the solve failed.
+    pub forces: Option<TireForces>,
+    /// Batch-means standard error of the time-averaged total drag (transient only).
+    pub drag_std_error: Option<f64>,
+    pub iterations: usize,
+    /// The typed failure, when the solve did not converge.
+    pub error: Option<WetError>,
+    /// The film at the end of the run, on the nodes.
+    pub field: Option<Field>,
+    /// Cells along x and across.
+    pub cells: (usize, usize),
+    pub steps: usize,
+}
+
+/// Nodal film at one instant (SI units).
+#[derive(Debug, Clone)]
+pub struct Field {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub pressure: Vec<f64>,
+    pub film: Vec<f64>,
+    pub fill: Vec<f64>,
+    pub contact: Vec<f64>,
+}
+
+fn field(t: &TireFilm, s: &FilmState, r: &[f64]) -> Field {
+    let (nxn, _) = t.grid.shape();
+    let h = s.gap(t, r);
+    let (a, gap, ph) = (t.scales.a, t.scales.gap(), t.scales.p_h);
+    Field {
+        x: (0..t.len()).map(|k| t.grid.x(k % nxn) * a).collect(),
+        y: (0..t.len()).map(|k| t.grid.y(k / nxn) * a).collect(),
+        pressure: s.pressure.iter().map(|p| p * ph).collect(),
+        film: h.iter().map(|v| v * gap).collect(),
+        fill: s.cavity.iter().map(|v| (1.0 - v).clamp(0.0, 1.0)).collect(),
+        contact: s.contact.iter().map(|c| c * ph).collect(),
+    }
+}
+
+/// The film problem of a scene at sliding speed `speed`.
+pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
+    let tire = scene
+        .tire
+        .as_ref()
+        .expect("validated: the tire film needs a tire");
+    let water = scene.water.as_ref().expect("validated: wet needs water");
+    let w = &scene.numerics.wet;
+    let l = tire.patch_length;
+    // the grid across has the same cell count (dissertation §3.4.1.1: 100 × 100)
+    TireFilmParams {
+        load: tire.load,
+        radius: tire.radius,
+        width: tire.width,
+        patch_length: l,
+        bed: SpringBed::dissertation(tire.inflation, l, tire.width),
+        speed,
+        viscosity: water.viscosity,
+        water_depth: water.depth,
+        min_film: w.min_film,
+        inlet: w.inlet_length.unwrap_or(0.5 * l),
+        outlet: 0.5 * l,
+        cells_x: w.grid,
+        cells_y: w.grid,
+        scheme: if w.wedge == "upwind2" {
+            FluxScheme::Upwind2
+        } else {
+            FluxScheme::Upwind
+        },
+    }
+}
+
+/// Run every scene speed (in parallel, results in speed order). A speed whose solve fails
+/// is a row with `converged = false` and the typed error, not a failed scene.
+pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> {
+    let w = &scene.numerics.wet;
+    let slip = scene.conditions.slip;
+    let steady_settings = SteadySettings {
+        newton: NewtonSettings {
+            tolerance: w.tolerance,
+            max_iterations: 30,
+        },
+        ..SteadySettings::default()
+    };
+    scene
+        .conditions
+        .speeds
+        .par_iter()
+        .map(|&v| {
+            let speed = v * slip;
+            let t = TireFilm::new(&params(scene, speed))?;
+            let cells = (t.grid.nx, t.grid.ny);
+            let transient_run = w.steps > 0 && w.roughness;
+            let outcome = if transient_run {
+                let strip = Strip::from_surface(surface, &t, w.steps)?;
+                let settings = TransientSettings {
+                    steps: w.steps,
+                    average_from: t.grid.nx.min(w.steps - 1),
+                    steady: steady_settings,
+                    newton: NewtonSettings {
+                        tolerance: 100.0 * w.tolerance,
+                        max_iterations: 30,
+                    },
+                    max_halvings: 3,
+                };
+                transient(&t, &strip, &settings).map(|run| {
+                    let m = run.averaged.mean;
+                    let se = run.averaged.std_error;
+                    (
+                        m,
+                        Some(se.viscous_drag.hypot(se.pressure_drag)),
+                        run.iterations.iter().sum(),
+                        field(&t, &run.final_state, &run.final_roughness),
+                    )
+                })
+            } else {
+                let r = vec![0.0; t.len()];
+                steady(&t, &r, &steady_settings, &mut Patterns::default()).map(|(s, rep)| {
+                    (
+                        tire_forces(&t, &s, &r),
+                        None,
+                        rep.iterations,
+                        field(&t, &s, &r),
+                    )
+                })
+            };
+            Ok(match outcome {
+                Ok((f, se, iterations, fl)) => WetPoint {
+                    speed,
+                    forces: Some(f),
+                    drag_std_error: se,
+                    iterations,
+                    error: None,
+                    field: Some(fl),
+                    cells,
+                    steps: if transient_run { w.steps } else { 0 },
+                },
+                Err(e) => WetPoint {
+                    speed,
+                    forces: None,
+                    drag_std_error: None,
+                    iterations: match &e {
+                        WetError::NotConverged { iterations, .. } => *iterations,
+                        _ => 0,
+                    },
+                    error: Some(e),
+                    field: None,
+                    cells,
+                    steps: if transient_run { w.steps } else { 0 },
+                },
+            })
+        })
+        .collect()
+}
+
+/// The roughness the film sees (m): the pavement's rms height, 0 when smooth.
+fn roughness(scene: &Scene, surface: &Surface) -> f64 {
+    if !scene.numerics.wet.roughness || scene.numerics.wet.steps == 0 {
+        return 0.0;
+    }
+    let rows = surface.rows();
+    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
+    for r in rows {
+        for z in r.iter().filter(|z| z.is_finite()) {
+            n += 1.0;
+            s += z;
+            s2 += z * z;
+        }
+    }
+    let m = s / n;
+    (s2 / n - m * m).max(0.0).sqrt()
+}
+
+/// `wet.csv`, one row per speed (the columns, plus the drag's standard error).
+pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Table> {
+    let tire = scene.tire.as_ref().expect("validated");
+    let water = scene.water.as_ref().expect("validated");
+    let mut t = Table::new(
+        "wet",
+        &[
+            "speed_m_s",
+            "water_depth_mm",
+            "inflation_kpa",
+            "width_mm",
+            "roughness_mm",
+            "load_n",
+            "lift_n",
+            "contact_load_n",
+            "viscous_drag_n",
+            "pressure_drag_n",
+            "total_drag_n",
+            "total_drag_se_n",
+            "mu_wet",
+            "min_film_mm",
+            "hydroplaning",
+            "converged",
+            "iterations",
+            "cells_x",
+            "cells_y",
+            "steps",
+        ],
+    );
+    let rms = roughness(scene, surface);
+    for p in points {
+        let num = |f: &dyn Fn(&TireForces) -> f64| {
+            p.forces.as_ref().map_or(Cell::Missing, |x| f(x).into())
+        };
+        // viscous hydroplaning: the film carries the load to within the Newton tolerance
+        // of the load balance (§3.4.2 criterion 1, UL ≥ W) with the film above h_min
+        // (criterion 2)
+        let hydro = p.forces.as_ref().map_or(Cell::Missing, |f| {
+            Cell::Bool(
+                f.contact_load <= 1e-3 * tire.load && f.min_film > scene.numerics.wet.min_film,
+            )
+        });
+        t.push(vec![
+            p.speed.into(),
+            (water.depth * 1e3).into(),
+            (tire.inflation * 1e-3).into(),
+            (tire.width * 1e3).into(),
+            (rms * 1e3).into(),
+            tire.load.into(),
+            num(&|f| f.lift),
+            num(&|f| f.contact_load),
+            num(&|f| f.viscous_drag),
+            num(&|f| f.pressure_drag),
+            num(&|f| f.total_drag()),
+            p.drag_std_error.map_or(Cell::Missing, Cell::Num),
+            num(&|f| f.total_drag() / tire.load),
+            num(&|f| f.min_film * 1e3),
+            hydro,
+            Cell::Bool(p.error.is_none()),
+            p.iterations.into(),
+            p.cells.0.into(),
+            p.cells.1.into(),
+            p.steps.into(),
+        ]);
+    }
+    let mut f = Table::new(
+        "wet_field",
+        &[
+            "speed_m_s",
+            "x_mm",
+            "y_mm",
+            "pressure_kpa",
+            "film_um",
+            "fill",
+            "contact_kpa",
+        ],
+    );
+    for p in points {
+        if let Some(fl) = &p.field {
+            for k in 0..fl.x.len() {
+                f.push(vec![
+                    p.speed.into(),
+                    (fl.x[k] * 1e3).into(),
+                    (fl.y[k] * 1e3).into(),
+                    (fl.pressure[k] * 1e-3).into(),
+                    (fl.film[k] * 1e6).into(),
+                    fl.fill[k].into(),
+                    (fl.contact[k] * 1e-3).into(),
+                ]);
+            }
+        }
+    }
+    vec![t, f]
+}
