@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-smooth-65mph
 tool_version: 0.1.0
-commit: ce427c18f4570eb09899febe8646205759e00079
+commit: b592d6a1842639fbd70fba2399556ae105db3539
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-smooth-65mph
 seed: 1

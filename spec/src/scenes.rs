@@ -38,6 +38,10 @@ pub const CANONICAL: &[(&str, &str)] = &[
         "wet-smooth-65mph",
         include_str!("../scenes/wet-smooth-65mph.yaml"),
     ),
+    (
+        "wet-water-depth",
+        include_str!("../scenes/wet-water-depth.yaml"),
+    ),
     ("fe-block-2d", include_str!("../scenes/fe-block-2d.yaml")),
     ("fe-block-3d", include_str!("../scenes/fe-block-3d.yaml")),
     (

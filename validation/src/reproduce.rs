@@ -34,7 +34,7 @@ pub struct Figure {
 
 const FE: Missing = Missing::Data("the FE sliding cell runs (issue #7, in progress; exercise scene fe-sliding-2d), but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FE_WATER: Missing = Missing::Model("the FE water-level seal (§1.8.3: effective surface max(r, water level); issue #7) is not implemented yet");
-const WET: Missing = Missing::Model("the wet tire model (issue #5: tire geometry, spring bed, cavitation, transient rough runs) is not implemented yet");
+const WET: Missing = Missing::Model("the wet tire film runs (issue #5: steady smooth, and transient over 0.1 mm roughness, Fig. 3.14), but this figure's scene or sweep is not in skid yet, or its rough transient does not converge (the field pavement, docs/models/wet.md)");
 const SBR: Missing = Missing::Data("the dissertation's SBR constants are not printed and no citable SBR data set is in skid yet (docs/materials.md); the field measurements are only in figures the text copy lacks");
 
 /// Every figure issue #8 lists, in the dissertation's order.
@@ -191,7 +191,7 @@ pub const FIGURES: &[Figure] = &[
         section: "§3.6.1",
         statement: "Total drag has a minimum near 6 mm of water.",
         model: "wet",
-        missing: Some(WET),
+        missing: None,
     },
     Figure {
         id: "3.15",
@@ -316,6 +316,98 @@ fn fig_3_5(level: Level) -> Result<Produced, RunError> {
     })
 }
 
+fn fig_3_14(level: Level) -> Result<Produced, RunError> {
+    let name = "wet-water-depth";
+    let set = crate::cli::load_scene(name, Some(level))?;
+    let t0 = Instant::now();
+    let r = crate::runner::run_set(&set)?;
+    let seconds = t0.elapsed().as_secs_f64();
+    let mut t = Table::new(
+        "fig-3.14",
+        &[
+            "water_depth_mm",
+            "viscous_drag_n",
+            "pressure_drag_n",
+            "total_drag_n",
+            "total_drag_se_n",
+            "converged",
+        ],
+    );
+    let mut worst_se: f64 = 0.0;
+    let (mut total, mut viscous, mut pressure) = (Vec::new(), Vec::new(), Vec::new());
+    for (pt, res) in set.points.iter().zip(&r) {
+        let depth = pt.water.as_ref().map_or(0.0, |w| w.depth);
+        let w = res
+            .wet
+            .as_ref()
+            .and_then(|w| w.first())
+            .ok_or_else(|| RunError::Golden(format!("{name} produced no wet result")))?;
+        let cell = |v: Option<f64>| v.map_or(crate::table::Cell::Missing, Into::into);
+        let f = w.forces;
+        worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
+        if let Some(f) = f {
+            total.push((depth * 1e3, f.total_drag()));
+            viscous.push((depth * 1e3, f.viscous_drag));
+            pressure.push((depth * 1e3, f.pressure_drag));
+        }
+        t.push(vec![
+            (depth * 1e3).into(),
+            cell(f.map(|f| f.viscous_drag)),
+            cell(f.map(|f| f.pressure_drag)),
+            cell(f.map(|f| f.total_drag())),
+            cell(w.drag_std_error),
+            crate::table::Cell::Bool(w.error.is_none()),
+        ]);
+    }
+    let svg = svg(
+        "Fig. 3.14: drag against standing water depth, 30 mph, 25 psi, 80 mm",
+        "standing water depth (mm)",
+        "drag (N)",
+        &[
+            Series {
+                name: "total".into(),
+                points: total.clone(),
+                markers: true,
+            },
+            Series {
+                name: "viscous".into(),
+                points: viscous,
+                markers: true,
+            },
+            Series {
+                name: "pressure".into(),
+                points: pressure,
+                markers: true,
+            },
+        ],
+        Scale::Linear,
+        Scale::Linear,
+    );
+    // the dissertation: a minimum of the total near 6 mm (an interior minimum of the curve)
+    let interior_min = total.len() >= 3
+        && (1..total.len() - 1).any(|i| total[i].1 < total[i - 1].1 && total[i].1 < total[i + 1].1);
+    let agreement = if total.len() < set.points.len() {
+        format!(
+            "cannot tell: {} of {} depths did not converge",
+            set.points.len() - total.len(),
+            set.points.len()
+        )
+    } else if interior_min {
+        "agrees: the total drag has an interior minimum".into()
+    } else {
+        "does not agree: the total drag has no interior minimum (viscous drag falls and pressure drag rises with depth, as §3.6.1 says of the parts; the tire rests on the h_min floor at 30 mph)".into()
+    };
+    Ok(Produced {
+        figure: FIGURES.iter().copied().find(|f| f.id == "3.14").expect("listed"),
+        scene: "wet-water-depth",
+        seconds,
+        table: t,
+        svg,
+        agreement,
+        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); grid and time-step errors not yet estimated for the tire film (issue #5)"),
+    })
+}
+
 fn fig_2_8(level: Level) -> Result<Produced, RunError> {
     let set = crate::cli::load_scene("lwst-moist", Some(level))?;
     let t0 = Instant::now();
@@ -385,6 +477,7 @@ pub fn reproduce(
         match f.id {
             "3.5" => produced.push(fig_3_5(level)?),
             "2.8" => produced.push(fig_2_8(level)?),
+            "3.14" => produced.push(fig_3_14(level)?),
             _ => {}
         }
     }

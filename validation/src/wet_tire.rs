@@ -98,7 +98,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
     let steady_settings = SteadySettings {
         newton: NewtonSettings {
             tolerance: w.tolerance,
-            max_iterations: 30,
+            max_iterations: 60,
         },
         ..SteadySettings::default()
     };
@@ -119,9 +119,9 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     steady: steady_settings,
                     newton: NewtonSettings {
                         tolerance: 100.0 * w.tolerance,
-                        max_iterations: 30,
+                        max_iterations: 60,
                     },
-                    max_halvings: 3,
+                    max_halvings: 1,
                 };
                 transient(&t, &strip, &settings).map(|run| {
                     let m = run.averaged.mean;

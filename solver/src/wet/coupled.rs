@@ -83,18 +83,21 @@ pub struct System<'a> {
     pub lambda: f64,
     pub transient: Option<Transient<'a>>,
     pub film_on: bool,
+    /// Smoothing μ of the Fischer–Burmeister functions ([`FB_SMOOTHING`] at the end of
+    /// every continuation; larger values start a solve away from the kink).
+    pub smoothing: f64,
 }
 
 /// Smoothing of the Fischer–Burmeister function: $\phi_\mu(a, b) = a + b - \sqrt{a^2 + b^2 + 2\mu^2}$
 /// vanishes on $a, b > 0$, $ab = \mu^2$ (Kanzow 1996, "Some noninterior continuation methods
-/// for linear complementarity problems", SIAM J. Matrix Anal. Appl. 17). With μ = 1e-6 the
-/// complementarity error ab = 1e-12 is far below every reported digit, and the function is
-/// smooth, so Newton does not stall on the kink when many nodes switch at once.
-pub const FB_SMOOTHING: f64 = 1e-4;
+/// for linear complementarity problems", SIAM J. Matrix Anal. Appl. 17). The solution moves
+/// by O(μ): on the steady smooth tire (24², 30 mph) the drag is 20.743 / 20.798 / 20.803 N at
+/// μ = 1e-4 / 1e-5 / 1e-6, so the final μ is 1e-6 (drag error ≈ 2e-5 relative); larger μ
+/// (1e-2, 1e-4) start the fallback ladder of a transient step away from the kinks.
+pub const FB_SMOOTHING: f64 = 1e-6;
 
 /// Smoothed Fischer–Burmeister function and its partial derivatives.
-fn fb(a: f64, b: f64) -> (f64, f64, f64) {
-    let mu = FB_SMOOTHING;
+fn fb(a: f64, b: f64, mu: f64) -> (f64, f64, f64) {
     let r = (a * a + b * b + 2.0 * mu * mu).sqrt();
     if r < 1e-300 {
         let c = 1.0 - std::f64::consts::FRAC_1_SQRT_2;
@@ -217,7 +220,17 @@ struct Linearised {
 
 const FIELDS: usize = 4;
 
-fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
+/// Mass-row scale ΔX/Q (Q the film-threshold flux 10·H_min, capped by the water supply):
+/// the scaled residual is the flux imbalance of a cell relative to Q. (A per-row scale by
+/// each row's diagonal size was tried: the Newton direction does not change, but the merit
+/// of the line search did, and the smooth steady solve stopped converging.)
+fn mass_scales(sys: &System, _s: &FilmState) -> Vec<f64> {
+    let t = sys.film;
+    let q = t.supply.min(10.0 * t.min_film).max(t.min_film);
+    vec![t.grid.dx() / q; t.len()]
+}
+
+fn assemble(sys: &System, s: &FilmState, jacobian: bool, scales: &[f64]) -> Linearised {
     let t = sys.film;
     let (nxn, nyn) = t.grid.shape();
     let n = t.len();
@@ -233,8 +246,6 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
         .iter()
         .map(|v| if *v > floor { 1.0 } else { 0.0 })
         .collect();
-    let q_scale = t.supply.min(t.min_film.max(1e-300) * 10.0).max(t.min_film);
-    let mass_scale = dx / q_scale;
     // pressure scale of the complementarity: P grows with λ (1 at the target λ)
     let p_ref = (lam / t.lambda).min(1.0);
     let mut res = vec![0.0; FIELDS * n];
@@ -288,6 +299,7 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
                     (id(i, j - 1), dy * dy),
                 ];
                 let eps_k = h[k].powi(3) / lam;
+                let mass_scale = scales[k];
                 for (slot, &(nb, d2)) in nbs.iter().enumerate() {
                     let e = 0.5 * (eps_k + h[nb].powi(3) / lam);
                     let dpres = s.pressure[nb] - s.pressure[k];
@@ -337,7 +349,7 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
                 col_h0[rp] = mass_scale * sum_dh;
                 res[rp] = mass_scale * m;
                 floor_r[rp] = 8.0 * f64::EPSILON * mass_scale * mag;
-                let (phi, da, db) = fb(s.pressure[k] / p_ref, s.cavity[k]);
+                let (phi, da, db) = fb(s.pressure[k] / p_ref, s.cavity[k], sys.smoothing);
                 res[rv] = phi;
                 push(rv, rp, da / p_ref, &mut vals);
                 push(rv, rv, db, &mut vals);
@@ -382,7 +394,7 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
             res[rw] = b / ak;
             // --- contact row
             let g = (h_true[k] - t.min_film) / t.min_film;
-            let (phi, da, db) = fb(s.contact[k], g);
+            let (phi, da, db) = fb(s.contact[k], g, sys.smoothing);
             res[rc] = phi;
             push(rc, rc, da, &mut vals);
             push(rc, rw, db / t.min_film, &mut vals);
@@ -502,7 +514,8 @@ pub fn solve(
 ) -> Result<(FilmState, SolveReport), WetError> {
     let mut s = start.clone();
     let mut history = Vec::new();
-    let mut lin = assemble(sys, &s, true);
+    let scales = mass_scales(sys, &s);
+    let mut lin = assemble(sys, &s, true, &scales);
     for it in 0..=settings.max_iterations {
         let r = max_norm(&lin);
         history.push(r);
@@ -531,7 +544,7 @@ pub fn solve(
         let mut accepted = None;
         for _ in 0..30 {
             let trial = apply(&s, &dx, dh0, alpha);
-            let tl = assemble(sys, &trial, false);
+            let tl = assemble(sys, &trial, false, &scales);
             let f1 = merit(&tl);
             if f1.is_finite() && f1 <= (1.0 - 1e-4 * alpha) * f0 {
                 accepted = Some(trial);
@@ -542,7 +555,7 @@ pub fn solve(
         // A semismooth merit may not decrease near a kink: take the smallest step tried
         // rather than stall (the next linearisation sees the new active set).
         s = accepted.unwrap_or_else(|| apply(&s, &dx, dh0, alpha));
-        lin = assemble(sys, &s, true);
+        lin = assemble(sys, &s, true, &scales);
     }
     let residual = *history.last().unwrap_or(&f64::NAN);
     Err(WetError::NotConverged {
@@ -553,4 +566,110 @@ pub fn solve(
         residual,
         history,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wet::tire::TireFilm;
+
+    /// J·v from the assembled pairs, plus the H0 column times dh0.
+    fn jv(lin: &Linearised, v: &[f64], dh0: f64) -> Vec<f64> {
+        let mut out = vec![0.0; lin.residual.len()];
+        for (p, val) in lin.pairs.iter().zip(&lin.values) {
+            out[p.row] += val * v[p.col];
+        }
+        for (o, c) in out.iter_mut().zip(&lin.approach_column) {
+            *o += c * dh0;
+        }
+        out
+    }
+
+    /// The Jacobian (pairs, the H0 column and the load row) against central differences of
+    /// the residual, on a rough, partly cavitated, partly touching state, steady and
+    /// transient, both flux schemes.
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        for (scheme, transient) in [(FluxScheme::Upwind, false), (FluxScheme::Upwind2, true)] {
+            let mut p = crate::test_problems::tire_film(10, 13.4, 1e-3);
+            p.cells_y = 6;
+            p.scheme = scheme;
+            let t = TireFilm::new(&p).unwrap();
+            let n = t.len();
+            // deterministic pseudo-random fields
+            let mut seed = 12345u64;
+            let mut rnd = || {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((seed >> 11) as f64) / ((1u64 << 53) as f64)
+            };
+            let rough: Vec<f64> = (0..n).map(|_| 3.0 * t.min_film * (rnd() - 0.5)).collect();
+            let mut s = FilmState::winkler_contact(&t, &rough);
+            for k in 0..n {
+                s.pressure[k] = if rnd() < 0.7 { rnd() } else { 0.0 };
+                s.cavity[k] = if s.pressure[k] == 0.0 {
+                    0.5 * rnd()
+                } else {
+                    1e-3 * rnd()
+                };
+                s.contact[k] = if rnd() < 0.3 { rnd() } else { 0.0 };
+                s.deflection[k] += 2.0 * t.min_film * rnd();
+            }
+            let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.1).collect();
+            let sys = System {
+                film: &t,
+                roughness: &rough,
+                lambda: t.lambda,
+                transient: transient.then_some(Transient {
+                    old_flux: &old,
+                    dt: 0.05,
+                }),
+                film_on: true,
+                smoothing: FB_SMOOTHING,
+            };
+            let sc = mass_scales(&sys, &s);
+            let lin = assemble(&sys, &s, true, &sc);
+            let v: Vec<f64> = (0..FIELDS * n).map(|_| rnd() - 0.5).collect();
+            let dh0 = rnd() - 0.5;
+            // scale each field's direction to its magnitude
+            let scale = [1.0, 1e-3, t.min_film, 1.0];
+            let v: Vec<f64> = v
+                .iter()
+                .enumerate()
+                .map(|(i, x)| x * scale[i % FIELDS])
+                .collect();
+            let dh0 = dh0 * t.min_film;
+            let analytic = jv(&lin, &v, dh0);
+            let e = 1e-6;
+            let plus = assemble(&sys, &apply(&s, &v, dh0, e), false, &sc);
+            let minus = assemble(&sys, &apply(&s, &v, dh0, -e), false, &sc);
+            let mut worst: f64 = 0.0;
+            for (i, an) in analytic.iter().enumerate() {
+                let fd = (plus.residual[i] - minus.residual[i]) / (2.0 * e);
+                let d = (fd - an).abs() / (1.0 + fd.abs().max(an.abs()));
+                if d > worst {
+                    worst = d;
+                    if d > 1e-5 {
+                        eprintln!(
+                            "row {i} field {} node {}: fd {fd:e} analytic {:e}",
+                            i % FIELDS,
+                            i / FIELDS,
+                            an
+                        );
+                    }
+                }
+            }
+            let load_fd = (plus.load_residual - minus.load_residual) / (2.0 * e);
+            let load_an: f64 = lin.load_row.iter().zip(&v).map(|(a, b)| a * b).sum();
+            assert!(
+                (load_fd - load_an).abs() < 1e-8,
+                "load row: {load_fd} vs {load_an}"
+            );
+            assert!(
+                worst < 1e-5,
+                "{scheme:?} transient {transient}: worst {worst}"
+            );
+        }
+    }
 }

@@ -4,7 +4,9 @@
 //! failed solve the λ factor is reduced (√ of itself) and the solve retried from the last
 //! converged state.
 
-use super::coupled::{solve, FilmState, NewtonSettings, Pattern, SolveReport, System};
+use super::coupled::{
+    solve, FilmState, NewtonSettings, Pattern, SolveReport, System, FB_SMOOTHING,
+};
 use super::error::WetError;
 use super::tire::TireFilm;
 
@@ -23,7 +25,7 @@ impl Default for SteadySettings {
         SteadySettings {
             newton: NewtonSettings {
                 tolerance: 1e-9,
-                max_iterations: 30,
+                max_iterations: 60,
             },
             continuation_start: 1e-4,
             continuation_factor: 10.0,
@@ -49,8 +51,45 @@ pub struct Patterns {
     pub wet: Option<Pattern>,
 }
 
-/// Solve the steady film over a pavement frozen at `roughness` (dimensionless heights).
+/// Solve the steady film over a pavement frozen at `roughness` (dimensionless heights):
+/// over a smooth pavement first, then continued to the rough one
+/// ([`continue_pavement`]), a geometry homotopy along which the contact set changes
+/// gradually.
 pub fn steady(
+    t: &TireFilm,
+    roughness: &[f64],
+    settings: &SteadySettings,
+    patterns: &mut Patterns,
+) -> Result<(FilmState, SteadyReport), WetError> {
+    let smooth = vec![0.0; t.len()];
+    if roughness.iter().all(|r| *r == 0.0) {
+        return steady_smooth(t, &smooth, settings, patterns);
+    }
+    let (state, mut rep) = steady_smooth(t, &smooth, settings, patterns)?;
+    let template = System {
+        film: t,
+        roughness,
+        lambda: t.lambda,
+        transient: None,
+        film_on: true,
+        smoothing: FB_SMOOTHING,
+    };
+    let (state, its) = continue_pavement(
+        &smooth,
+        roughness,
+        &state,
+        &template,
+        &settings.newton,
+        &mut patterns.wet,
+        "steady",
+        0,
+        8,
+    )?;
+    rep.iterations += its;
+    Ok((state, rep))
+}
+
+fn steady_smooth(
     t: &TireFilm,
     roughness: &[f64],
     settings: &SteadySettings,
@@ -62,6 +101,7 @@ pub fn steady(
         lambda: t.lambda,
         transient: None,
         film_on: false,
+        smoothing: FB_SMOOTHING,
     };
     let (state, rep) = solve(
         &dry,
@@ -117,4 +157,58 @@ pub fn steady(
             last,
         },
     ))
+}
+
+/// Continue a converged state from the pavement `from` to `to` (dimensionless heights) by
+/// solving along $r_s = r_{from} + s\,(r_{to} - r_{from})$, s: 0 → 1, with an adaptive
+/// increment (halved on failure, doubled after an easy solve). `template` is the system
+/// whose pavement is replaced along the path. Returns the state at s = 1 and the Newton
+/// iterations spent.
+#[allow(clippy::too_many_arguments)] // the path, its system and the Newton bookkeeping
+pub fn continue_pavement(
+    from: &[f64],
+    to: &[f64],
+    start: &FilmState,
+    template: &System,
+    newton: &NewtonSettings,
+    pattern: &mut Option<Pattern>,
+    stage: &'static str,
+    step: usize,
+    max_halvings: usize,
+) -> Result<(FilmState, usize), WetError> {
+    let (mut s, mut ds) = (0.0f64, 1.0f64);
+    let mut state = start.clone();
+    let mut iterations = 0;
+    loop {
+        let s_try = (s + ds).min(1.0);
+        let r: Vec<f64> = from
+            .iter()
+            .zip(to)
+            .map(|(a, b)| a + s_try * (b - a))
+            .collect();
+        let sys = System {
+            roughness: &r,
+            ..*template
+        };
+        let res = solve(&sys, &state, newton, pattern, stage, step);
+        match res {
+            Ok((next, rep)) => {
+                iterations += rep.iterations;
+                state = next;
+                s = s_try;
+                if s >= 1.0 {
+                    return Ok((state, iterations));
+                }
+                if rep.iterations <= newton.max_iterations / 4 {
+                    ds *= 2.0;
+                }
+            }
+            Err(e) => {
+                ds *= 0.5;
+                if ds < 0.5f64.powi(max_halvings as i32) {
+                    return Err(e);
+                }
+            }
+        }
+    }
 }

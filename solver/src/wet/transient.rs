@@ -5,7 +5,7 @@
 //! once the pavement has crossed the domain once (the start-up transient has left), with a
 //! batch-means standard error of the average.
 
-use super::coupled::{solve, FilmState, NewtonSettings, Pattern, System, Transient};
+use super::coupled::{solve, FilmState, NewtonSettings, Pattern, System, Transient, FB_SMOOTHING};
 use super::error::WetError;
 use super::forces::{tire_forces, TireForces};
 use super::steady::{steady, Patterns, SteadySettings};
@@ -42,7 +42,7 @@ pub struct TransientSettings {
     pub average_from: usize,
     pub steady: SteadySettings,
     pub newton: NewtonSettings,
-    /// Sub-step halvings allowed when a step does not converge.
+    /// Levels of time-step halving allowed when a step does not converge otherwise.
     pub max_halvings: usize,
 }
 
@@ -62,14 +62,23 @@ pub struct TransientRun {
     pub history: Vec<TireForces>,
     /// Newton iterations per step (index 0: the steady solve's total).
     pub iterations: Vec<usize>,
-    /// Steps that needed sub-stepping.
+    /// Steps that needed a fallback (smoothing ladder or pavement continuation).
     pub substepped: usize,
     pub final_state: FilmState,
     /// The pavement under the nodes at the last step.
     pub final_roughness: Vec<f64>,
 }
 
-#[allow(clippy::too_many_arguments)] // one recursive time step: the problem, both pavements, the step, and its bookkeeping
+/// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`: first as it
+/// is; then with a smoothing ladder μ = 1e-2 → 1e-3 → final from the same start (away from
+/// the complementarity kinks); last, two half steps over the pavement halfway (this changes
+/// the time discretisation of that step; up to `max_halvings` levels). A continuation of
+/// the pavement from `r_old` to `r_new` at fixed ΔT (which would keep the step's
+/// discretisation) was tried: it rarely converged where the ladder had not, and tripled the
+/// run time.
+/// Returns the state, the Newton iterations of the successful path and whether a fallback
+/// was needed.
+#[allow(clippy::too_many_arguments)] // one recursive time step and its bookkeeping
 fn step(
     t: &TireFilm,
     state: &FilmState,
@@ -80,13 +89,11 @@ fn step(
     pattern: &mut Option<Pattern>,
     n: usize,
     depth: usize,
-    substeps: &mut usize,
-) -> Result<(FilmState, usize), WetError> {
+) -> Result<(FilmState, usize, bool), WetError> {
     let old_flux = state.flux(t, r_old);
     // The previous state is the start; where the pavement now reaches above the film
     // threshold the floored gap keeps the film terms defined and the contact
     // complementarity takes the load.
-    let start = state.clone();
     let sys = System {
         film: t,
         roughness: r_new,
@@ -96,45 +103,65 @@ fn step(
             dt,
         }),
         film_on: true,
+        smoothing: FB_SMOOTHING,
     };
-    match solve(&sys, &start, &settings.newton, pattern, "transient", n) {
-        Ok((s, rep)) => Ok((s, rep.iterations)),
-        Err(e) if depth < settings.max_halvings => {
-            let _ = e;
-            *substeps += 1;
-            let mid: Vec<f64> = r_old
-                .iter()
-                .zip(r_new)
-                .map(|(a, b)| 0.5 * (a + b))
-                .collect();
-            let (s1, i1) = step(
-                t,
-                state,
-                r_old,
-                &mid,
-                0.5 * dt,
-                settings,
-                pattern,
-                n,
-                depth + 1,
-                substeps,
-            )?;
-            let (s2, i2) = step(
-                t,
-                &s1,
-                &mid,
-                r_new,
-                0.5 * dt,
-                settings,
-                pattern,
-                n,
-                depth + 1,
-                substeps,
-            )?;
-            Ok((s2, i1 + i2))
+    let first = match solve(&sys, state, &settings.newton, pattern, "transient", n) {
+        Ok((s, r)) => return Ok((s, r.iterations, false)),
+        Err(e) => e,
+    };
+    let mut s = state.clone();
+    let mut its = 0;
+    let mut ladder = true;
+    for mu in [1e-2, 1e-4, FB_SMOOTHING] {
+        let sm = System {
+            smoothing: mu,
+            ..sys
+        };
+        match solve(&sm, &s, &settings.newton, pattern, "transient", n) {
+            Ok((next, r)) => {
+                s = next;
+                its += r.iterations;
+            }
+            Err(_) => {
+                ladder = false;
+                break;
+            }
         }
-        Err(e) => Err(e),
     }
+    if ladder {
+        return Ok((s, its, true));
+    }
+    if depth >= settings.max_halvings {
+        return Err(first);
+    }
+    let mid: Vec<f64> = r_old
+        .iter()
+        .zip(r_new)
+        .map(|(a, b)| 0.5 * (a + b))
+        .collect();
+    let (s1, i1, _) = step(
+        t,
+        state,
+        r_old,
+        &mid,
+        0.5 * dt,
+        settings,
+        pattern,
+        n,
+        depth + 1,
+    )?;
+    let (s2, i2, _) = step(
+        t,
+        &s1,
+        &mid,
+        r_new,
+        0.5 * dt,
+        settings,
+        pattern,
+        n,
+        depth + 1,
+    )?;
+    Ok((s2, i1 + i2, true))
 }
 
 fn average(history: &[TireForces]) -> Averaged {
@@ -215,7 +242,7 @@ pub fn transient(
     let mut r_old = r0;
     for n in 1..=settings.steps {
         let r_new = strip.at(t, settings.steps, n);
-        let (s, its) = step(
+        let (s, its, fallback) = step(
             t,
             &state,
             &r_old,
@@ -225,8 +252,8 @@ pub fn transient(
             &mut patterns.wet,
             n,
             0,
-            &mut substepped,
         )?;
+        substepped += usize::from(fallback);
         state = s;
         history.push(tire_forces(t, &state, &r_new));
         iterations.push(its);

@@ -20,9 +20,13 @@ fn scene_golden() -> Result<f64, String> {
 /// The default scene: surface generated from MTD 1.12 mm → ISO MPD → ETD (= MTD by
 /// construction) → Gallaway at 24 psi and 6.5 mm water; the hand value is 43.37 mph.
 fn default_scene_gallaway() -> Result<f64, String> {
-    let set = skid_spec::scenes::canonical(skid_spec::scenes::DEFAULT_SCENE)
+    let mut set = skid_spec::scenes::canonical(skid_spec::scenes::DEFAULT_SCENE)
         .ok_or("no default scene")?
         .map_err(|e| e.to_string())?;
+    // the check needs the texture and hydroplaning stages only, not the wet tire film
+    for p in &mut set.points {
+        p.analyses.retain(|a| *a != skid_spec::Analysis::Wet);
+    }
     let r = run_set(&set).map_err(|e| e.to_string())?;
     let h = r[0].hydroplaning.as_ref().ok_or("no hydroplaning result")?;
     let g = h

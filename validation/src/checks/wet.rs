@@ -201,7 +201,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "wet.pad.finite_width_limit", source: "finite pad → infinite-width load", tolerance: 0.1, justification: "side leakage ~ L/B: deficit at B/L = 8 below 10 %, falling monotonically", measure: finite_width },
         Check { id: "wet.nondim.invariance", source: "eq. 3.9: same groups ⇒ same P", tolerance: 1e-12, justification: "identical dimensionless systems: round-off only", measure: invariance },
         Check { id: "wet.tire.load_balance", source: "§3.4.2 criterion 1 (UL + contact = W) on the steady smooth tire film (§3.4.1.1)", tolerance: 1e-8, justification: "the load row of the converged Newton system (tolerance 1e-8 on it)", measure: tire_load_balance },
-        Check { id: "wet.tire.complementarity", source: "JFO P ≥ 0, θ ≤ 1, Pϑ = 0 and contact C ≥ 0, (H − H_min)C = 0; smoothed Fischer–Burmeister (Kanzow 1996)", tolerance: 2e-8, justification: "the smoothing makes ab = μ² = 1e-8 where both are active; Newton tolerance 1e-8 on top", measure: tire_complementarity },
+        Check { id: "wet.tire.complementarity", source: "JFO P ≥ 0, θ ≤ 1, Pϑ = 0 and contact C ≥ 0, (H − H_min)C = 0; smoothed Fischer–Burmeister (Kanzow 1996)", tolerance: 2e-8, justification: "the smoothing leaves ab = μ² = 1e-12; the Newton tolerance 1e-8 on the complementarity rows bounds the rest", measure: tire_complementarity },
         Check { id: "wet.scales.hertz", source: "eqs. 3.7–3.8 with Hertz's 3 (not 2.5)", tolerance: 1e-14, justification: "p_h = 1.5 × mean pressure, a³ = 3FR/(2E'): round-off", measure: hertz_scales },
     ]
 }

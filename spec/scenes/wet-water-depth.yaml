@@ -1,0 +1,28 @@
+# Dissertation §3.6.1 (Fig. 3.14): drag against standing water depth, 1 to 10.5 mm, with
+# 25 psi, 80 mm contact width, 0.1 mm average roughness height and 30 mph; the load is
+# §3.6's 4850 N. The "average roughness height" is read as the standard deviation of the
+# normally distributed heights (§3.4.2), white at the pavement's 0.5 mm sampling, 2-D; the
+# radius (0.35 m) is a stand-in (docs/models/wet.md). The dissertation reports a drag
+# minimum near 6 mm (§3.6.1); wet.csv records whether skid's model shows it.
+schema: 1
+name: wet-water-depth
+title: "Drag against water depth, 1-10.5 mm at 30 mph (dissertation §3.6.1, Fig. 3.14)"
+tire:
+  load: 4850 N
+  inflation: 25 psi
+  radius: 0.35 m
+  width: 80 mm
+pavement:
+  kind: gaussian
+  rms: 0.1 mm
+  length: 1 m
+  width: 0.1 m
+  spacing: 0.5 mm
+  seed: 314
+water: { depth: 1 mm }
+conditions:
+  speed: [30 mph]
+analyses: [wet]
+sweep:
+  path: water.depth
+  values: [1 mm, 3 mm, 6 mm, 10.5 mm]
