@@ -42,6 +42,7 @@ pub const CANONICAL: &[(&str, &str)] = &[
         "wet-water-depth",
         include_str!("../scenes/wet-water-depth.yaml"),
     ),
+    ("wet-speed", include_str!("../scenes/wet-speed.yaml")),
     ("fe-block-2d", include_str!("../scenes/fe-block-2d.yaml")),
     ("fe-block-3d", include_str!("../scenes/fe-block-3d.yaml")),
     (

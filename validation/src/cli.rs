@@ -761,7 +761,7 @@ fn cmd_converge(
             ExitCode::SUCCESS
         }
         (None, _) => {
-            eprintln!("no observed order: the last three levels are not in the asymptotic range (or already converged to round-off)");
+            eprintln!("no observed order: the last three levels are not in the asymptotic range (differences of opposite sign: an oscillating ladder), or already converged to round-off");
             ExitCode::SUCCESS
         }
     }

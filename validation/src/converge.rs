@@ -85,11 +85,9 @@ pub fn ladder(
             rungs[n - 1].quantity,
         );
         let r = rungs[n - 1].level / rungs[n - 2].level;
-        let p = ((a - b) / (b - c)).abs().ln() / r.ln();
-        if p.is_finite() && p > 0.0 {
-            (Some(p), Some(c + (c - b) / (r.powf(p) - 1.0)))
-        } else {
-            (None, None)
+        match observed_order(a, b, c, r) {
+            Some(p) if p > 0.0 => (Some(p), Some(c + (c - b) / (r.powf(p) - 1.0))),
+            _ => (None, None),
         }
     } else {
         (None, None)
@@ -99,6 +97,18 @@ pub fn ladder(
         order,
         extrapolate,
     })
+}
+
+/// Observed order from three consecutive levels with refinement ratio `r`, or `None` when
+/// the differences change sign (an oscillating ladder is not in the asymptotic range, and
+/// |Q_{k−2} − Q_{k−1}| / |Q_{k−1} − Q_k| would give a meaningless order) or vanish.
+pub fn observed_order(a: f64, b: f64, c: f64, r: f64) -> Option<f64> {
+    let (d1, d2) = (a - b, b - c);
+    if d1 * d2 <= 0.0 {
+        return None;
+    }
+    let p = (d1 / d2).ln() / r.ln();
+    p.is_finite().then_some(p)
 }
 
 impl Ladder {
@@ -124,9 +134,7 @@ impl Ladder {
                     self.rungs[k - 1].quantity,
                     r.quantity,
                 );
-                let ratio = r.level / self.rungs[k - 1].level;
-                let p = ((a - b) / (b - c)).abs().ln() / ratio.ln();
-                p.is_finite().then_some(p)
+                observed_order(a, b, c, r.level / self.rungs[k - 1].level)
             } else {
                 None
             };
@@ -141,5 +149,22 @@ impl Ladder {
             ]);
         }
         t
+    }
+}
+
+#[cfg(test)]
+mod order_tests {
+    use super::observed_order;
+
+    /// Q = 1 + h^2 on h = 1, 1/2, 1/4 has order exactly 2; a ladder whose differences
+    /// change sign has none.
+    #[test]
+    fn order_of_a_monotone_ladder_and_none_for_an_oscillating_one() {
+        let q = |h: f64| 1.0 + h * h;
+        let p = observed_order(q(1.0), q(0.5), q(0.25), 2.0).unwrap();
+        assert!((p - 2.0).abs() < 1e-12, "{p}");
+        assert!(observed_order(47.8, 44.4, 42.8, 2.0).is_some());
+        assert_eq!(observed_order(44.4, 42.8, 43.6, 2.0), None);
+        assert_eq!(observed_order(1.0, 1.0, 1.0, 2.0), None);
     }
 }

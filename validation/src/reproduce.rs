@@ -199,7 +199,7 @@ pub const FIGURES: &[Figure] = &[
         section: "§3.6.2",
         statement: "Drag decreases with speed at 1 mm of water.",
         model: "wet",
-        missing: Some(WET),
+        missing: None,
     },
     Figure {
         id: "3.16",
@@ -316,16 +316,33 @@ fn fig_3_5(level: Level) -> Result<Produced, RunError> {
     })
 }
 
-fn fig_3_14(level: Level) -> Result<Produced, RunError> {
-    let name = "wet-water-depth";
+/// Points of a curve: (x, y).
+type Curve = [(f64, f64)];
+/// The verdict on a drag figure from its (total, viscous, pressure) curves.
+type Verdict = fn(&Curve, &Curve, &Curve) -> String;
+
+/// A drag figure of the §3.6 parametric study from a wet tire scene: one row per sweep
+/// point × speed, x from `x_of` (in the dissertation's units), the verdict on the
+/// dissertation's statement from `verdict` over the converged (x, total drag) points.
+#[allow(clippy::too_many_arguments)] // the figure, its scene, its x axis and its verdict
+fn fig_wet_drag(
+    level: Level,
+    id: &'static str,
+    name: &'static str,
+    title: &str,
+    x_column: &'static str,
+    x_label: &str,
+    x_of: fn(&skid_spec::Scene, &crate::wet_tire::WetPoint) -> f64,
+    verdict: Verdict,
+) -> Result<Produced, RunError> {
     let set = crate::cli::load_scene(name, Some(level))?;
     let t0 = Instant::now();
     let r = crate::runner::run_set(&set)?;
     let seconds = t0.elapsed().as_secs_f64();
     let mut t = Table::new(
-        "fig-3.14",
+        &format!("fig-{id}"),
         &[
-            "water_depth_mm",
+            x_column,
             "viscous_drag_n",
             "pressure_drag_n",
             "total_drag_n",
@@ -335,38 +352,49 @@ fn fig_3_14(level: Level) -> Result<Produced, RunError> {
     );
     let mut worst_se: f64 = 0.0;
     let (mut total, mut viscous, mut pressure) = (Vec::new(), Vec::new(), Vec::new());
+    let mut rows = 0;
     for (pt, res) in set.points.iter().zip(&r) {
-        let depth = pt.water.as_ref().map_or(0.0, |w| w.depth);
-        let w = res
+        let wet = res
             .wet
             .as_ref()
-            .and_then(|w| w.first())
             .ok_or_else(|| RunError::Golden(format!("{name} produced no wet result")))?;
-        let cell = |v: Option<f64>| v.map_or(crate::table::Cell::Missing, Into::into);
-        let f = w.forces;
-        worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
-        if let Some(f) = f {
-            total.push((depth * 1e3, f.total_drag()));
-            viscous.push((depth * 1e3, f.viscous_drag));
-            pressure.push((depth * 1e3, f.pressure_drag));
+        for w in wet {
+            rows += 1;
+            let x = x_of(pt, w);
+            let cell = |v: Option<f64>| v.map_or(crate::table::Cell::Missing, Into::into);
+            let f = w.forces;
+            worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
+            if let Some(f) = f {
+                total.push((x, f.total_drag()));
+                viscous.push((x, f.viscous_drag));
+                pressure.push((x, f.pressure_drag));
+            }
+            t.push(vec![
+                x.into(),
+                cell(f.map(|f| f.viscous_drag)),
+                cell(f.map(|f| f.pressure_drag)),
+                cell(f.map(|f| f.total_drag())),
+                cell(w.drag_std_error),
+                crate::table::Cell::Bool(w.error.is_none()),
+            ]);
         }
-        t.push(vec![
-            (depth * 1e3).into(),
-            cell(f.map(|f| f.viscous_drag)),
-            cell(f.map(|f| f.pressure_drag)),
-            cell(f.map(|f| f.total_drag())),
-            cell(w.drag_std_error),
-            crate::table::Cell::Bool(w.error.is_none()),
-        ]);
     }
+    let agreement = if total.len() < rows {
+        format!(
+            "cannot tell: {} of {rows} points did not converge",
+            rows - total.len()
+        )
+    } else {
+        verdict(&total, &viscous, &pressure)
+    };
     let svg = svg(
-        "Fig. 3.14: drag against standing water depth, 30 mph, 25 psi, 80 mm",
-        "standing water depth (mm)",
+        title,
+        x_label,
         "drag (N)",
         &[
             Series {
                 name: "total".into(),
-                points: total.clone(),
+                points: total,
                 markers: true,
             },
             Series {
@@ -383,29 +411,80 @@ fn fig_3_14(level: Level) -> Result<Produced, RunError> {
         Scale::Linear,
         Scale::Linear,
     );
-    // the dissertation: a minimum of the total near 6 mm (an interior minimum of the curve)
-    let interior_min = total.len() >= 3
-        && (1..total.len() - 1).any(|i| total[i].1 < total[i - 1].1 && total[i].1 < total[i + 1].1);
-    let agreement = if total.len() < set.points.len() {
-        format!(
-            "cannot tell: {} of {} depths did not converge",
-            set.points.len() - total.len(),
-            set.points.len()
-        )
-    } else if interior_min {
-        "agrees: the total drag has an interior minimum".into()
-    } else {
-        "does not agree: the total drag has no interior minimum (viscous drag falls and pressure drag rises with depth, as §3.6.1 says of the parts; the tire rests on the h_min floor at 30 mph)".into()
-    };
     Ok(Produced {
-        figure: FIGURES.iter().copied().find(|f| f.id == "3.14").expect("listed"),
-        scene: "wet-water-depth",
+        figure: FIGURES.iter().copied().find(|f| f.id == id).expect("listed"),
+        scene: name,
         seconds,
         table: t,
         svg,
         agreement,
-        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); grid and time-step errors not yet estimated for the tire film (issue #5)"),
+        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the steady smooth film's drag varies ±2 % over 24–96 cells without an asymptotic order yet (docs/reports/convergence.md); grid and time-step errors of the rough transient not yet estimated (issue #5)"),
     })
+}
+
+fn rising(v: &[(f64, f64)]) -> bool {
+    v.windows(2).all(|w| w[1].1 > w[0].1)
+}
+
+fn falling(v: &[(f64, f64)]) -> bool {
+    v.windows(2).all(|w| w[1].1 < w[0].1)
+}
+
+fn interior_min(v: &[(f64, f64)]) -> bool {
+    v.len() >= 3 && (1..v.len() - 1).any(|i| v[i].1 < v[i - 1].1 && v[i].1 < v[i + 1].1)
+}
+
+fn fig_3_14(level: Level) -> Result<Produced, RunError> {
+    fig_wet_drag(
+        level,
+        "3.14",
+        "wet-water-depth",
+        "Fig. 3.14: drag against standing water depth, 30 mph, 25 psi, 80 mm",
+        "water_depth_mm",
+        "standing water depth (mm)",
+        |sc, _| sc.water.as_ref().map_or(0.0, |w| w.depth * 1e3),
+        |total, viscous, pressure| {
+            let parts = format!(
+                "viscous drag {} and pressure drag {} with depth (§3.6.1: falls, rises)",
+                if falling(viscous) {
+                    "falls"
+                } else {
+                    "does not fall"
+                },
+                if rising(pressure) {
+                    "rises"
+                } else {
+                    "does not rise"
+                }
+            );
+            if interior_min(total) {
+                format!("agrees: the total drag has an interior minimum; {parts}")
+            } else {
+                format!("does not agree: the total drag has no interior minimum; {parts}; the tire rests on the h_min floor at 30 mph")
+            }
+        },
+    )
+}
+
+fn fig_3_15(level: Level) -> Result<Produced, RunError> {
+    fig_wet_drag(
+        level,
+        "3.15",
+        "wet-speed",
+        "Fig. 3.15: drag against sliding speed, 1 mm of water, 25 psi, 80 mm",
+        "speed_mph",
+        "sliding speed (mph)",
+        |_, w| w.speed / skid_solver::units::MPH,
+        |total, _, _| {
+            if falling(total) {
+                "agrees: the total drag falls with speed".into()
+            } else if rising(total) {
+                "does not agree: the total drag rises with speed (almost all of it is the viscous shear ηV/h_min over the contact, since the film lifts ≈ 1 N of the load)".into()
+            } else {
+                "does not agree: the total drag is not monotone in speed".into()
+            }
+        },
+    )
 }
 
 fn fig_2_8(level: Level) -> Result<Produced, RunError> {
@@ -478,6 +557,7 @@ pub fn reproduce(
             "3.5" => produced.push(fig_3_5(level)?),
             "2.8" => produced.push(fig_2_8(level)?),
             "3.14" => produced.push(fig_3_14(level)?),
+            "3.15" => produced.push(fig_3_15(level)?),
             _ => {}
         }
     }
