@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: 5e842119fa17f0df2bae4d1adcb90c79b6676452
+commit: 3e61b3e57ddaaffd093092f01bc4839abad2f81a
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

@@ -215,7 +215,7 @@ fn resolve_wet_numerics(
             check_bounds(n as f64, "numerics.wet.grid", &n.to_string())?;
             n as usize
         }
-        None if ci => 20,
+        None if ci => 16,
         None => 100,
     };
     let wedge = match choice(w.wedge.as_deref(), "numerics.wet.wedge", "upwind")? {
@@ -243,7 +243,7 @@ fn resolve_wet_numerics(
         geometry,
         grid,
         wedge,
-        steps: int_field(w.steps, "numerics.wet.steps", if ci { 30 } else { 1500 })?,
+        steps: int_field(w.steps, "numerics.wet.steps", if ci { 24 } else { 1500 })?,
         roughness: w.roughness.unwrap_or(true),
         min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
         inlet_length: q(&w.inlet_length, "inlet_length")?,

@@ -241,28 +241,9 @@ fn film_tables(sc: &skid_spec::Scene, r: &PointResult) -> Vec<Table> {
     let Some(film) = &r.film else {
         return Vec::new();
     };
-    let mut t = Table::new(
-        "wet",
-        &[
-            "speed_m_s",
-            "water_depth_mm",
-            "inflation_kpa",
-            "width_mm",
-            "roughness_mm",
-            "load_n",
-            "lift_n",
-            "contact_load_n",
-            "viscous_drag_n",
-            "pressure_drag_n",
-            "total_drag_n",
-            "mu_wet",
-            "min_film_mm",
-            "hydroplaning",
-            "converged",
-            "iterations",
-            "per_unit_width",
-        ],
-    );
+    let mut columns = crate::wet_tire::WET_COLUMNS.to_vec();
+    columns.push("per_unit_width");
+    let mut t = Table::new("wet", &columns);
     let (width, pad) = match sc.numerics.wet.geometry {
         skid_spec::WetGeometry::InclinedPad(p) => (p.width, true),
         skid_spec::WetGeometry::SqueezeStrip(s) => (s.width, false),

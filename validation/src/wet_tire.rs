@@ -191,35 +191,34 @@ fn roughness(scene: &Scene, surface: &Surface) -> f64 {
     (s2 / n - m * m).max(0.0).sqrt()
 }
 
-/// `wet.csv`, one row per speed (the issue's columns, plus the drag's standard error).
+/// The columns of `wet.csv` that every wet geometry writes (issue #5's list).
+pub const WET_COLUMNS: &[&str] = &[
+    "speed_m_s",
+    "water_depth_mm",
+    "inflation_kpa",
+    "width_mm",
+    "roughness_mm",
+    "load_n",
+    "lift_n",
+    "contact_load_n",
+    "viscous_drag_n",
+    "pressure_drag_n",
+    "total_drag_n",
+    "mu_wet",
+    "min_film_mm",
+    "hydroplaning",
+    "converged",
+    "iterations",
+];
+
+/// `wet.csv`, one row per speed: [`WET_COLUMNS`], then the drag's standard error, the cells
+/// and the time steps.
 pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Table> {
     let tire = scene.tire.as_ref().expect("validated");
     let water = scene.water.as_ref().expect("validated");
-    let mut t = Table::new(
-        "wet",
-        &[
-            "speed_m_s",
-            "water_depth_mm",
-            "inflation_kpa",
-            "width_mm",
-            "roughness_mm",
-            "load_n",
-            "lift_n",
-            "contact_load_n",
-            "viscous_drag_n",
-            "pressure_drag_n",
-            "total_drag_n",
-            "total_drag_se_n",
-            "mu_wet",
-            "min_film_mm",
-            "hydroplaning",
-            "converged",
-            "iterations",
-            "cells_x",
-            "cells_y",
-            "steps",
-        ],
-    );
+    let mut columns = WET_COLUMNS.to_vec();
+    columns.extend_from_slice(&["total_drag_se_n", "cells_x", "cells_y", "steps"]);
+    let mut t = Table::new("wet", &columns);
     let rms = roughness(scene, surface);
     for p in points {
         let num = |f: &dyn Fn(&TireForces) -> f64| {
@@ -245,12 +244,12 @@ pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Tabl
             num(&|f| f.viscous_drag),
             num(&|f| f.pressure_drag),
             num(&|f| f.total_drag()),
-            p.drag_std_error.map_or(Cell::Missing, Cell::Num),
             num(&|f| f.total_drag() / tire.load),
             num(&|f| f.min_film * 1e3),
             hydro,
             Cell::Bool(p.error.is_none()),
             p.iterations.into(),
+            p.drag_std_error.map_or(Cell::Missing, Cell::Num),
             p.cells.0.into(),
             p.cells.1.into(),
             p.steps.into(),
