@@ -173,22 +173,15 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
         .collect()
 }
 
-/// The roughness the film sees (m): the pavement's rms height, 0 when smooth.
+/// The roughness the film sees (m): the pavement's rms height (√m0 of
+/// [`skid_solver::texture::moments::moments`]), 0 when smooth.
 fn roughness(scene: &Scene, surface: &Surface) -> f64 {
     if !scene.numerics.wet.roughness || scene.numerics.wet.steps == 0 {
         return 0.0;
     }
-    let rows = surface.rows();
-    let (mut n, mut s, mut s2) = (0.0, 0.0, 0.0);
-    for r in rows {
-        for z in r.iter().filter(|z| z.is_finite()) {
-            n += 1.0;
-            s += z;
-            s2 += z * z;
-        }
-    }
-    let m = s / n;
-    (s2 / n - m * m).max(0.0).sqrt()
+    skid_solver::texture::moments::moments(&surface.rows(), surface.dx())
+        .m0
+        .sqrt()
 }
 
 /// The columns of `wet.csv` that every wet geometry writes (issue #5's list).

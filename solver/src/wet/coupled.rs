@@ -224,13 +224,11 @@ const FIELDS: usize = 4;
 /// the scaled residual is the flux imbalance of a cell relative to Q. (A per-row scale by
 /// each row's diagonal size was tried: the Newton direction does not change, but the merit
 /// of the line search did, and the smooth steady solve stopped converging.)
-fn mass_scales(sys: &System, _s: &FilmState) -> Vec<f64> {
-    let t = sys.film;
-    let q = t.supply.min(10.0 * t.min_film).max(t.min_film);
-    vec![t.grid.dx() / q; t.len()]
+fn mass_scale(t: &TireFilm) -> f64 {
+    t.grid.dx() / t.supply.min(10.0 * t.min_film).max(t.min_film)
 }
 
-fn assemble(sys: &System, s: &FilmState, jacobian: bool, scales: &[f64]) -> Linearised {
+fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
     let t = sys.film;
     let (nxn, nyn) = t.grid.shape();
     let n = t.len();
@@ -239,6 +237,7 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool, scales: &[f64]) -> Line
     // The film terms see the gap floored at H_min/10 (a Newton iterate may dip below the
     // threshold before the contact complementarity pushes it back; at convergence H ≥ H_min
     // and the floor is inactive). `dh_on` zeroes the derivative below the floor.
+    let mass_scale = mass_scale(t);
     let floor = 0.1 * t.min_film;
     let h_true = s.gap(t, sys.roughness);
     let h: Vec<f64> = h_true.iter().map(|v| v.max(floor)).collect();
@@ -299,7 +298,6 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool, scales: &[f64]) -> Line
                     (id(i, j - 1), dy * dy),
                 ];
                 let eps_k = h[k].powi(3) / lam;
-                let mass_scale = scales[k];
                 for (slot, &(nb, d2)) in nbs.iter().enumerate() {
                     let e = 0.5 * (eps_k + h[nb].powi(3) / lam);
                     let dpres = s.pressure[nb] - s.pressure[k];
@@ -514,8 +512,7 @@ pub fn solve(
 ) -> Result<(FilmState, SolveReport), WetError> {
     let mut s = start.clone();
     let mut history = Vec::new();
-    let scales = mass_scales(sys, &s);
-    let mut lin = assemble(sys, &s, true, &scales);
+    let mut lin = assemble(sys, &s, true);
     for it in 0..=settings.max_iterations {
         let r = max_norm(&lin);
         history.push(r);
@@ -544,7 +541,7 @@ pub fn solve(
         let mut accepted = None;
         for _ in 0..30 {
             let trial = apply(&s, &dx, dh0, alpha);
-            let tl = assemble(sys, &trial, false, &scales);
+            let tl = assemble(sys, &trial, false);
             let f1 = merit(&tl);
             if f1.is_finite() && f1 <= (1.0 - 1e-4 * alpha) * f0 {
                 accepted = Some(trial);
@@ -555,7 +552,7 @@ pub fn solve(
         // A semismooth merit may not decrease near a kink: take the smallest step tried
         // rather than stall (the next linearisation sees the new active set).
         s = accepted.unwrap_or_else(|| apply(&s, &dx, dh0, alpha));
-        lin = assemble(sys, &s, true, &scales);
+        lin = assemble(sys, &s, true);
     }
     let residual = *history.last().unwrap_or(&f64::NAN);
     Err(WetError::NotConverged {
@@ -628,8 +625,7 @@ mod tests {
                 film_on: true,
                 smoothing: FB_SMOOTHING,
             };
-            let sc = mass_scales(&sys, &s);
-            let lin = assemble(&sys, &s, true, &sc);
+            let lin = assemble(&sys, &s, true);
             let v: Vec<f64> = (0..FIELDS * n).map(|_| rnd() - 0.5).collect();
             let dh0 = rnd() - 0.5;
             // scale each field's direction to its magnitude
@@ -642,8 +638,8 @@ mod tests {
             let dh0 = dh0 * t.min_film;
             let analytic = jv(&lin, &v, dh0);
             let e = 1e-6;
-            let plus = assemble(&sys, &apply(&s, &v, dh0, e), false, &sc);
-            let minus = assemble(&sys, &apply(&s, &v, dh0, -e), false, &sc);
+            let plus = assemble(&sys, &apply(&s, &v, dh0, e), false);
+            let minus = assemble(&sys, &apply(&s, &v, dh0, -e), false);
             let mut worst: f64 = 0.0;
             for (i, an) in analytic.iter().enumerate() {
                 let fd = (plus.residual[i] - minus.residual[i]) / (2.0 * e);

@@ -81,9 +81,6 @@ pub fn steady(
         &template,
         &settings.newton,
         &mut patterns.wet,
-        "steady",
-        0,
-        8,
     )?;
     rep.iterations += its;
     Ok((state, rep))
@@ -161,20 +158,16 @@ fn steady_smooth(
 
 /// Continue a converged state from the pavement `from` to `to` (dimensionless heights) by
 /// solving along $r_s = r_{from} + s\,(r_{to} - r_{from})$, s: 0 → 1, with an adaptive
-/// increment (halved on failure, doubled after an easy solve). `template` is the system
-/// whose pavement is replaced along the path. Returns the state at s = 1 and the Newton
-/// iterations spent.
-#[allow(clippy::too_many_arguments)] // the path, its system and the Newton bookkeeping
-pub fn continue_pavement(
+/// increment (halved on failure down to 1/256, doubled after an easy solve). `template` is
+/// the steady system whose pavement is replaced along the path. Returns the state at s = 1
+/// and the Newton iterations spent.
+fn continue_pavement(
     from: &[f64],
     to: &[f64],
     start: &FilmState,
     template: &System,
     newton: &NewtonSettings,
     pattern: &mut Option<Pattern>,
-    stage: &'static str,
-    step: usize,
-    max_halvings: usize,
 ) -> Result<(FilmState, usize), WetError> {
     let (mut s, mut ds) = (0.0f64, 1.0f64);
     let mut state = start.clone();
@@ -190,7 +183,7 @@ pub fn continue_pavement(
             roughness: &r,
             ..*template
         };
-        let res = solve(&sys, &state, newton, pattern, stage, step);
+        let res = solve(&sys, &state, newton, pattern, "steady", 0);
         match res {
             Ok((next, rep)) => {
                 iterations += rep.iterations;
@@ -205,7 +198,7 @@ pub fn continue_pavement(
             }
             Err(e) => {
                 ds *= 0.5;
-                if ds < 0.5f64.powi(max_halvings as i32) {
+                if ds < 1.0 / 256.0 {
                     return Err(e);
                 }
             }

@@ -187,11 +187,6 @@ impl TireFilm {
         })
     }
 
-    /// Nodes per row and rows.
-    pub fn shape_nodes(&self) -> (usize, usize) {
-        self.grid.shape()
-    }
-
     /// Number of nodes.
     pub fn len(&self) -> usize {
         self.shape.len()
@@ -205,12 +200,6 @@ impl TireFilm {
     pub fn interior(&self, i: usize, j: usize) -> bool {
         let (nxn, nyn) = self.grid.shape();
         i > 0 && i + 1 < nxn && j > 0 && j + 1 < nyn
-    }
-
-    /// Dimensionless pavement height R·r/a² from heights in metres.
-    pub fn roughness(&self, r: &[f64]) -> Vec<f64> {
-        let g = self.scales.gap();
-        r.iter().map(|v| v / g).collect()
     }
 }
 

@@ -319,13 +319,4 @@ impl Strip {
         }
         Ok(Strip { columns, heights })
     }
-
-    /// A smooth pavement (r = 0).
-    pub fn smooth(t: &TireFilm, steps: usize) -> Strip {
-        let (nxn, nyn) = t.grid.shape();
-        Strip {
-            columns: nxn + steps,
-            heights: vec![0.0; (nxn + steps) * nyn],
-        }
-    }
 }
