@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: lwst-wet-field
 tool_version: 0.1.0
-commit: 2797492f8fd767dd5ba8291271f83031e924dffe
+commit: 18ee0d4e8ecdfa8bcb983128eed7890878d6c331
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless lwst-wet-field
 seed: 3719

@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: fd46e0262dc78966a637f56800078625867d7c43
+commit: 18ee0d4e8ecdfa8bcb983128eed7890878d6c331
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

@@ -1,9 +1,20 @@
 # Dissertation §3.7 (Fig. 3.19): locked-wheel skid tests on a wet pavement with 6.5 mm
 # of standing water at 30, 40, 50 and 60 mph; CT Meter MTD 1.12 mm, from which the
 # dissertation generates a normally distributed random surface (§3.4.2).
+# The surface is a 2-D height field (0.1 m wide, wrapping periodically across), as the
+# dissertation's three-dimensional random surface (§2.2.3; Fig. 3.11); a 1-D profile would
+# be extruded into ridges spanning the whole tire width.
 # Tire: ASTM E524 smooth tire at its standard 24 psi and 1085 lbf (E274 LWST);
 # contact width 80 mm as §3.4 assigns it. The tire radius is not in the dissertation:
 # 0.35 m is a stand-in for the E524 tire's rolling radius (see docs/models/wet.md).
+# Numerics (skid's choice, docs/models/wet.md "Field pavement"): each node sees the mean
+# pavement height over its cell (the film grid's cells along x — 9 mm at 40 cells, 3.6 mm
+# at 100 — cannot resolve the texture; point samples alias it into node heights that jump by the full rms at every step),
+# on 40 × 40 cells and 120 steps at the full level — the dissertation's 100 × 100 cells and
+# 1500 steps do not fit a run of minutes with skid's direct Newton solve (its steady rough
+# start alone took > 12 min at 100², 2 cores). The drag converges to first order in the cell
+# size (16/24/32/40 cells, 30 mph: 22.07/21.26/20.86/20.62 N; Richardson limit 19.65 N, so
+# 40 cells are ≈ 5 % high); `skid converge lwst-wet-field --param numerics.wet.grid` reruns it.
 schema: 1
 name: lwst-wet-field
 title: "LWST field comparison, 6.5 mm water, MTD 1.12 mm (dissertation §3.7, Fig. 3.19)"
@@ -16,6 +27,7 @@ pavement:
   kind: gaussian
   mtd: 1.12 mm
   length: 1 m
+  width: 0.1 m
   spacing: 0.5 mm
   seed: 3719
 water:
@@ -24,3 +36,8 @@ conditions:
   speed: [30 mph, 40 mph, 50 mph, 60 mph]
   temperature: 20 degC
 analyses: [texture, hydroplaning, wet]
+numerics:
+  wet:
+    pavement_sampling: cell_average
+    grid: { ci: 16, full: 40 }
+    steps: { ci: 24, full: 120 }

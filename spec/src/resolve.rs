@@ -217,7 +217,7 @@ fn resolve_wet_numerics(
             }
         }
     };
-    let grid = match w.grid {
+    let grid = match per_level(w.grid, level) {
         Some(n) => {
             check_bounds(n as f64, "numerics.wet.grid", &n.to_string())?;
             n as usize
@@ -250,7 +250,11 @@ fn resolve_wet_numerics(
         geometry,
         grid,
         wedge,
-        steps: int_field(w.steps, "numerics.wet.steps", if ci { 24 } else { 1500 })?,
+        steps: int_field(
+            per_level(w.steps, level),
+            "numerics.wet.steps",
+            if ci { 24 } else { 1500 },
+        )?,
         roughness: w.roughness.unwrap_or(true),
         pavement_sampling: match choice(
             w.pavement_sampling.as_deref(),
@@ -299,6 +303,17 @@ pub struct FeSettings {
     pub slide_pitches: usize,
     pub steps_per_pitch: usize,
     pub press_time: f64,
+}
+
+/// The value a [`PerLevel`] count takes at `level` (`None`: the schema default).
+fn per_level(v: Option<PerLevel>, level: Level) -> Option<u64> {
+    match v? {
+        PerLevel::One(n) => Some(n),
+        PerLevel::Levels { ci, full } => match level {
+            Level::Ci => ci,
+            Level::Full => full,
+        },
+    }
 }
 
 fn int_field(v: Option<u64>, path: &str, default: u64) -> Result<usize, SpecError> {

@@ -126,14 +126,53 @@ pub struct RawFeNumerics {
 pub struct RawWetNumerics {
     /// `tire` (a string) or a mapping with `kind: inclined_pad | squeeze_strip`.
     pub geometry: Option<serde_yaml::Value>,
-    pub grid: Option<u64>,
+    pub grid: Option<PerLevel>,
     pub wedge: Option<String>,
-    pub steps: Option<u64>,
+    pub steps: Option<PerLevel>,
     pub roughness: Option<bool>,
     pub pavement_sampling: Option<String>,
     pub min_film: Option<RawQuantity>,
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,
+}
+
+/// A numerics count given once (`grid: 40`, both levels) or per resolution level
+/// (`grid: { ci: 16, full: 40 }`; a level left out takes the schema default): a scene can
+/// state the resolution it is meant to run at without making the test level expensive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PerLevel {
+    One(u64),
+    Levels { ci: Option<u64>, full: Option<u64> },
+}
+
+impl<'de> Deserialize<'de> for PerLevel {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let allowed = "a non-negative integer, or per level {ci: <integer>, full: <integer>}";
+        let v = serde_yaml::Value::deserialize(d)?;
+        let int = |v: &serde_yaml::Value| {
+            v.as_u64()
+                .ok_or_else(|| D::Error::custom(format!("got {v:?}; expected {allowed}")))
+        };
+        match &v {
+            serde_yaml::Value::Mapping(m) => {
+                let (mut ci, mut full) = (None, None);
+                for (k, val) in m {
+                    match k.as_str() {
+                        Some("ci") => ci = Some(int(val)?),
+                        Some("full") => full = Some(int(val)?),
+                        _ => {
+                            return Err(D::Error::custom(format!(
+                                "unknown level {k:?}; expected {allowed}"
+                            )))
+                        }
+                    }
+                }
+                Ok(PerLevel::Levels { ci, full })
+            }
+            other => int(other).map(PerLevel::One),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]

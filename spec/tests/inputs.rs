@@ -396,3 +396,51 @@ fn bad_fe_numerics_are_named() {
     let sliding = ok.replace("procedure: block", "procedure: sliding");
     expect(&sliding, &["conditions.speed"]);
 }
+
+/// A numerics count given per level (`grid: {ci: …, full: …}`) resolves to the level's
+/// value, a level left out takes the schema default, the resolved scene round-trips, and a
+/// misspelt level or a non-integer is named with what is allowed.
+#[test]
+fn per_level_counts_resolve_by_level() {
+    use skid_spec::{load_str_with, Level};
+    let s = format!(
+        "{BASE}numerics: {{ wet: {{ grid: {{ ci: 12, full: 40 }}, steps: {{ full: 90 }} }} }}\n"
+    );
+    let ci = load_str_with(&s, None, Some(Level::Ci)).unwrap();
+    let full = load_str_with(&s, None, Some(Level::Full)).unwrap();
+    assert_eq!(
+        (ci.base.numerics.wet.grid, ci.base.numerics.wet.steps),
+        (12, 24)
+    );
+    assert_eq!(
+        (full.base.numerics.wet.grid, full.base.numerics.wet.steps),
+        (40, 90)
+    );
+    for a in [&ci, &full] {
+        let b = load_str(&skid_spec::emit::resolved_yaml(a, "t"), None).unwrap();
+        assert_eq!(*a, b);
+    }
+    // one value is both levels'
+    let one = format!("{BASE}numerics: {{ wet: {{ grid: 20 }} }}\n");
+    for l in [Level::Ci, Level::Full] {
+        let a = load_str_with(&one, None, Some(l)).unwrap();
+        assert_eq!(a.base.numerics.wet.grid, 20);
+    }
+    expect(
+        &format!("{BASE}numerics: {{ wet: {{ grid: {{ fine: 40 }} }} }}\n"),
+        &[
+            "numerics.wet.grid",
+            "fine",
+            "{ci: <integer>, full: <integer>}",
+        ],
+    );
+    expect(
+        &format!("{BASE}numerics: {{ wet: {{ steps: {{ ci: ten }} }} }}\n"),
+        &["numerics.wet.steps", "ten", "non-negative integer"],
+    );
+    // the per-level value is still bounds-checked
+    expect(
+        &format!("{BASE}numerics: {{ wet: {{ grid: {{ full: 2 }} }} }}\n"),
+        &["numerics.wet.grid", "2", ">= 4"],
+    );
+}

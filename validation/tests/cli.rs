@@ -161,17 +161,14 @@ fn default_scene_runs() {
         s["stages"],
         serde_json::json!(["surface", "texture", "wet", "hydroplaning"])
     );
-    // the rough-pavement transient does not converge yet (issue #5): every speed is a row
-    // with converged = false and the typed error, never a number
+    // the rough-pavement transient converges at every speed (2-D field, cell-averaged):
+    // every row converged, no error recorded
     let wet = &s["analyses"]["wet"];
     assert_eq!(wet["geometry"], serde_json::json!("tire"));
     let conv = wet["converged"].as_array().unwrap();
     assert_eq!(conv.len(), 4);
     for (c, e) in conv.iter().zip(wet["errors"].as_array().unwrap()) {
-        assert_eq!(c.as_bool().unwrap(), e.is_null());
-        if !c.as_bool().unwrap() {
-            assert!(e.as_str().unwrap().contains("did not converge"), "{e}");
-        }
+        assert!(c.as_bool().unwrap() && e.is_null(), "{c} {e}");
     }
     assert!(s["analyses"]["texture"]["mpd_mm"].as_f64().is_some());
 }
