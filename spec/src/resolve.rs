@@ -305,6 +305,44 @@ pub struct FeSettings {
     pub press_time: f64,
 }
 
+/// FE sliding over a generated random profile (issue #7): the cell is one period of the
+/// profile (the FFT-generated surface is periodic with its length), so the mesh must see
+/// every surface sample — node-to-surface contact misses a summit narrower than an element —
+/// and the period is bounded so that the mesh is. Hemisphere lattices have their own pitch;
+/// 3-D random cells and 2-D fields are reported as not implemented by the runner.
+fn check_fe_profile_cell(
+    surface: &skid_solver::surface::SurfaceParams,
+    fe: &FeSettings,
+) -> Result<(), SpecError> {
+    use skid_solver::surface::SurfaceParams as S;
+    let grid = match surface {
+        S::Gaussian(g) => &g.grid,
+        S::SelfAffine(g) => &g.grid,
+        _ => return Ok(()),
+    };
+    if grid.width.is_some() || fe.dimension != 2 {
+        return Ok(());
+    }
+    let samples = (grid.length / grid.spacing).round();
+    if samples > 1000.0 {
+        return Err(SpecError::invalid(
+            "pavement.length",
+            format!("{} m ({samples} samples)", grid.length),
+            "at most 1000 samples of pavement.spacing for an FE sliding cell (the cell is one period of the profile)",
+        ));
+    }
+    if (fe.elements_per_pitch as f64) < samples {
+        return Err(SpecError::invalid(
+            "numerics.fe.elements_per_pitch",
+            fe.elements_per_pitch.to_string(),
+            format!(
+                "at least the profile's {samples} samples per period (one element per sample: node-to-surface contact misses summits narrower than an element)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The value a [`PerLevel`] count takes at `level` (`None`: the schema default).
 fn per_level(v: Option<PerLevel>, level: Level) -> Option<u64> {
     match v? {
@@ -379,17 +417,17 @@ fn resolve_fe_numerics(f: Option<&RawFeNumerics>, level: Level) -> Result<FeSett
         tolerance: q(&f.tolerance, "tolerance")?,
         volumetric,
         elements_per_pitch: int_field(
-            f.elements_per_pitch,
+            per_level(f.elements_per_pitch, level),
             "numerics.fe.elements_per_pitch",
             if ci { 10 } else { 20 },
         )?,
         slide_pitches: int_field(
-            f.slide_pitches,
+            per_level(f.slide_pitches, level),
             "numerics.fe.slide_pitches",
             if ci { 2 } else { 10 },
         )?,
         steps_per_pitch: int_field(
-            f.steps_per_pitch,
+            per_level(f.steps_per_pitch, level),
             "numerics.fe.steps_per_pitch",
             // full: the time-step ladder of fe-sliding-2d (docs/reports/convergence.md):
             // μ within 1.6 % of its Richardson extrapolate, μ_E and μ_F within 1.4 %
@@ -1040,6 +1078,9 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
                 "conditions.speed",
                 format!("at least one speed (the {} analysis needs it)", a.name()),
             ));
+        }
+        if fe_sliding {
+            check_fe_profile_cell(&pavement.surface, &numerics.fe)?;
         }
         if *a == Analysis::Wet && water.is_none() {
             return Err(SpecError::missing(

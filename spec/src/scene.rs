@@ -115,9 +115,9 @@ pub struct RawFeNumerics {
     pub steps: Option<u64>,
     pub tolerance: Option<RawQuantity>,
     pub volumetric: Option<String>,
-    pub elements_per_pitch: Option<u64>,
-    pub slide_pitches: Option<u64>,
-    pub steps_per_pitch: Option<u64>,
+    pub elements_per_pitch: Option<PerLevel>,
+    pub slide_pitches: Option<PerLevel>,
+    pub steps_per_pitch: Option<PerLevel>,
     pub press_time: Option<RawQuantity>,
 }
 

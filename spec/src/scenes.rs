@@ -58,6 +58,7 @@ pub const CANONICAL: &[(&str, &str)] = &[
         "fe-sliding-2d",
         include_str!("../scenes/fe-sliding-2d.yaml"),
     ),
+    ("fe-random-2d", include_str!("../scenes/fe-random-2d.yaml")),
 ];
 
 /// The default scene of `skid run`: the dissertation's wet locked-wheel field comparison (§3.7).

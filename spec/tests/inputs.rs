@@ -444,3 +444,23 @@ fn per_level_counts_resolve_by_level() {
         &["numerics.wet.grid", "2", ">= 4"],
     );
 }
+
+/// FE sliding over a generated random profile: the cell is one period, so the mesh must
+/// have an element per surface sample and the period is bounded; both are named with what is
+/// allowed. The canonical exercise scene itself resolves.
+#[test]
+fn fe_random_profile_cell_is_checked() {
+    let yaml = skid_spec::scenes::canonical_yaml("fe-random-2d").unwrap();
+    load_str(yaml, None).unwrap();
+    expect(
+        &yaml.replace(
+            "elements_per_pitch: { ci: 40, full: 80 }",
+            "elements_per_pitch: 20",
+        ),
+        &["numerics.fe.elements_per_pitch", "20", "40 samples"],
+    );
+    expect(
+        &yaml.replace("length: 10 mm", "length: 1 m"),
+        &["pavement.length", "4000 samples", "at most 1000"],
+    );
+}

@@ -7,9 +7,11 @@
 //! rigid seal (§1.8.3, [`seal_level`]).
 
 use rayon::prelude::*;
-use skid_solver::fe::contact::Obstacle;
+use skid_solver::fe::contact::{Obstacle, ProfileCell};
 use skid_solver::fe::sliding::{friction, Friction};
-use skid_solver::fe::test_problems::{pressure_loaded, sliding_cell, sliding_cell_3d};
+use skid_solver::fe::test_problems::{
+    pressure_loaded, sliding_cell, sliding_cell_3d, sliding_cell_over,
+};
 use skid_solver::fe::{solve, FeNumerics, Law, Model};
 use skid_solver::material::Material;
 use skid_solver::surface::SurfaceParams;
@@ -36,33 +38,83 @@ pub struct SlidingPoint {
 /// the surface by at most half of it, 0.5 % of R; a sharp corner made Newton chatter).
 pub const SEAL_ROUNDING: f64 = 0.01;
 
-/// The §1.8.3 seal of a scene with water: the water stands `depth` above the valley bottoms
-/// (the hemispheres' base, at −R in the lattice's height frame), capped at the cap tops —
-/// water above the asperities is the wet model's film, not the seal. Returns the level in the
-/// lattice's frame, or `None` when dry.
-pub fn seal_level(scene: &Scene, radius: f64) -> Option<f64> {
-    scene.water.as_ref().map(|w| w.depth.min(radius) - radius)
+/// The §1.8.3 seal of a scene with water: the water stands `depth` above the lowest valley
+/// bottom (`bottom`, in the surface's height frame whose tops are at 0: −R for the
+/// hemispheres' base, the profile's minimum for a random one), capped at the tops — water
+/// above the asperities is the wet model's film, not the seal. Returns the level in that
+/// frame, or `None` when dry.
+pub fn seal_level(scene: &Scene, bottom: f64) -> Option<f64> {
+    scene.water.as_ref().map(|w| (bottom + w.depth).min(0.0))
 }
 
 /// Why the sliding procedure cannot run this scene (yet), if it cannot.
 pub fn unavailable(scene: &Scene) -> Option<String> {
-    match scene.pavement.surface {
+    let random = |width: Option<f64>| {
+        if width.is_some() {
+            Some("FE sliding on a 2-D random field (a 3-D random cell) is not implemented yet (issue #7); a 1-D profile (no pavement.width) runs in 2-D".into())
+        } else if scene.numerics.fe.dimension == 3 {
+            Some("a 3-D FE sliding cell needs a 2-D surface; 3-D random cells are not implemented yet (issue #7): use numerics.fe.dimension: 2".into())
+        } else {
+            None
+        }
+    };
+    match &scene.pavement.surface {
         SurfaceParams::Hemispheres(_) => None,
-        _ => Some(
-            "FE sliding runs on hemisphere pavements for now; other kinds are issue #7's next step"
+        SurfaceParams::Gaussian(g) => random(g.grid.width),
+        SurfaceParams::SelfAffine(g) => random(g.grid.width),
+        SurfaceParams::Measured(_) => Some(
+            "FE sliding needs a periodic pavement (hemispheres or a generated random profile, whose FFT synthesis is periodic with its length); a measured profile is not periodic"
                 .into(),
         ),
     }
+}
+
+/// The rigid pavement of a sliding cell: the obstacle, the cell (pitch) length, the initial
+/// overlap that keeps the plate in contact from the first step, and the valley bottom for
+/// the seal (tops at height 0).
+struct CellPavement {
+    obstacle: Option<Obstacle>,
+    pitch: f64,
+    radius: Option<f64>,
+    pre_contact: f64,
+    bottom: f64,
+}
+
+fn cell_pavement(scene: &Scene) -> Result<CellPavement, SolverError> {
+    if let SurfaceParams::Hemispheres(h) = &scene.pavement.surface {
+        let (radius, pitch) = h.radius_and_pitch()?;
+        // The lattice starts 1e-3 of the cap radius into the rubber.
+        return Ok(CellPavement {
+            obstacle: None,
+            pitch,
+            radius: Some(radius),
+            pre_contact: 1e-3 * radius,
+            bottom: -radius,
+        });
+    }
+    // A generated random profile, periodic with its length (FFT synthesis): one period is
+    // the cell, shifted so that its highest summit is at 0.
+    let surface = skid_solver::surface::generate(&scene.pavement.surface)?;
+    let skid_solver::surface::Surface::Profile(p) = surface else {
+        unreachable!("checked by unavailable(): a 1-D profile")
+    };
+    let c = ProfileCell::new(&p);
+    Ok(CellPavement {
+        bottom: c.bottom,
+        obstacle: Some(c.obstacle),
+        pitch: c.period,
+        radius: None,
+        // skid's choice, as the lattice's 1e-3 R: a thousandth of the profile's rms
+        pre_contact: 1e-3 * c.rms,
+    })
 }
 
 /// Run the sliding procedure at every scene speed (in parallel, results in speed order).
 pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, SolverError> {
     let f = &scene.numerics.fe;
     let tire = scene.tire.as_ref().expect("validated: fe needs a tire");
-    let SurfaceParams::Hemispheres(h) = &scene.pavement.surface else {
-        unreachable!("checked by unavailable()")
-    };
-    let (radius, pitch) = h.radius_and_pitch()?;
+    let pave = cell_pavement(scene)?;
+    let pitch = pave.pitch;
     let law = Law::from_material(material, Some(scene.conditions.temperature))?;
     let pressure = tire.inflation;
     let slip = scene.conditions.slip;
@@ -73,32 +125,51 @@ pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, Solv
         .map(|&v| {
             let speed = v * slip;
             let slide = f.slide_pitches as f64;
-            let build = if f.dimension == 3 {
-                sliding_cell_3d
-            } else {
-                sliding_cell
+            let cell = match (&pave.obstacle, pave.radius) {
+                (Some(o), _) => sliding_cell_over(
+                    law.clone(),
+                    o.clone(),
+                    pitch,
+                    f.block[2],
+                    [f.elements_per_pitch, f.elements[2]],
+                    0.0,
+                    f.press_time,
+                    speed,
+                    slide * pitch,
+                ),
+                (None, Some(radius)) => {
+                    let build = if f.dimension == 3 {
+                        sliding_cell_3d
+                    } else {
+                        sliding_cell
+                    };
+                    build(
+                        law.clone(),
+                        pitch,
+                        radius,
+                        1,
+                        f.block[2],
+                        f.elements_per_pitch,
+                        f.elements[2],
+                        0.0,
+                        f.press_time,
+                        speed,
+                        slide,
+                    )
+                }
+                (None, None) => unreachable!("a lattice has a radius"),
             };
-            let cell = build(
-                law.clone(),
-                pitch,
-                radius,
-                1,
-                f.block[2],
-                f.elements_per_pitch,
-                f.elements[2],
-                0.0,
-                f.press_time,
-                speed,
-                slide,
-            );
-            // The lattice starts 1e-3 of the cap radius into the rubber: contact holds the
-            // plate from the first step.
-            let mut cell = pressure_loaded(cell, pressure, f.press_time, 1e-3 * radius);
-            if let (Some(level), Some(c)) = (seal_level(scene, radius), cell.contact.as_mut()) {
+            // The pavement starts slightly into the rubber: contact holds the plate from the
+            // first step.
+            let mut cell = pressure_loaded(cell, pressure, f.press_time, pave.pre_contact);
+            if let (Some(level), Some(c)) = (seal_level(scene, pave.bottom), cell.contact.as_mut())
+            {
+                // the waterline fillet: 1 % of the cap radius, or of the profile's depth
+                let scale = pave.radius.unwrap_or(-pave.bottom);
                 c.obstacle = Obstacle::Sealed {
                     surface: Box::new(c.obstacle.clone()),
                     level,
-                    rounding: SEAL_ROUNDING * radius,
+                    rounding: SEAL_ROUNDING * scale,
                 };
             }
             let contact = cell.contact.clone().expect("a sliding cell has contact");

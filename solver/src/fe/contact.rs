@@ -76,7 +76,97 @@ fn cap(radius: f64, dx: f64, dy: f64) -> SurfacePoint {
     }
 }
 
+/// Second derivatives $M_i$ of the periodic cubic spline through `y` (period `y.len()` ·
+/// `h`): the cyclic tridiagonal system $M_{i-1} + 4M_i + M_{i+1} = 6(y_{i+1} - 2y_i +
+/// y_{i-1})/h^2$ (indices mod N), solved by the Thomas algorithm with the Sherman–Morrison
+/// correction for the two corner entries (Press et al., *Numerical Recipes*, 3rd ed.,
+/// §2.7.2, "cyclic tridiagonal systems").
+fn periodic_spline_second(y: &[f64], h: f64) -> Vec<f64> {
+    let n = y.len();
+    let rhs: Vec<f64> = (0..n)
+        .map(|i| 6.0 * (y[(i + 1) % n] - 2.0 * y[i] + y[(i + n - 1) % n]) / (h * h))
+        .collect();
+    // diagonal 4, off-diagonals 1, corners α = β = 1; γ = −b₀
+    let gamma = -4.0;
+    let mut diag = vec![4.0; n];
+    diag[0] -= gamma;
+    diag[n - 1] -= 1.0 / gamma;
+    let thomas = |r: &[f64]| -> Vec<f64> {
+        let mut c = vec![0.0; n];
+        let mut d = vec![0.0; n];
+        c[0] = 1.0 / diag[0];
+        d[0] = r[0] / diag[0];
+        for i in 1..n {
+            let m = diag[i] - c[i - 1];
+            c[i] = 1.0 / m;
+            d[i] = (r[i] - d[i - 1]) / m;
+        }
+        let mut x = vec![0.0; n];
+        x[n - 1] = d[n - 1];
+        for i in (0..n - 1).rev() {
+            x[i] = d[i] - c[i] * x[i + 1];
+        }
+        x
+    };
+    let x = thomas(&rhs);
+    let mut u = vec![0.0; n];
+    u[0] = gamma;
+    u[n - 1] = 1.0;
+    let z = thomas(&u);
+    let fact = (x[0] + x[n - 1] / gamma) / (1.0 + z[0] + z[n - 1] / gamma);
+    x.iter().zip(&z).map(|(xi, zi)| xi - fact * zi).collect()
+}
+
+/// One period of a generated random profile as the rigid pavement of a sliding cell (the
+/// FFT synthesis makes it periodic with its length, so a cell one period long sees an
+/// endless surface): the periodic-spline obstacle with its highest summit at height 0 (as
+/// the hemisphere lattice's cap tops), the period, the lowest valley and the rms height.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileCell {
+    pub obstacle: Obstacle,
+    /// Period = samples × spacing (m).
+    pub period: f64,
+    /// Lowest valley below the top summit (m, negative).
+    pub bottom: f64,
+    /// Standard deviation of the heights (m).
+    pub rms: f64,
+}
+
+impl ProfileCell {
+    /// The cell of `profile` (no dropouts; at least 3 samples).
+    pub fn new(profile: &crate::surface::Profile) -> ProfileCell {
+        let z = &profile.z;
+        let top = z.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let z: Vec<f64> = z.iter().map(|v| v - top).collect();
+        let n = z.len() as f64;
+        let mean = z.iter().sum::<f64>() / n;
+        ProfileCell {
+            bottom: z.iter().cloned().fold(f64::INFINITY, f64::min),
+            rms: (z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt(),
+            period: profile.dx * n,
+            obstacle: Obstacle::periodic_profile(profile.dx, &z),
+        }
+    }
+}
+
 impl Obstacle {
+    /// A periodic profile: one period of `heights` sampled every `spacing` (period
+    /// N · `spacing`, the first sample repeated after the last), interpolated by the periodic
+    /// cubic spline — C² across the wrap, so that a sliding cell one period long sees no
+    /// seam. Needs N ≥ 3.
+    pub fn periodic_profile(spacing: f64, heights: &[f64]) -> Obstacle {
+        let mut second = periodic_spline_second(heights, spacing);
+        second.push(second[0]);
+        let mut heights = heights.to_vec();
+        heights.push(heights[0]);
+        Obstacle::Profile {
+            spacing,
+            heights,
+            second,
+            periodic: true,
+        }
+    }
+
     /// A natural cubic spline through `heights` sampled every `spacing` along x.
     pub fn profile(spacing: f64, heights: Vec<f64>, periodic: bool) -> Obstacle {
         let n = heights.len();
@@ -348,6 +438,48 @@ mod tests {
             assert!((fxy - p.hessian[1]).abs() < 1e-5 * hs, "{s:?} xy");
             assert!((fyy - p.hessian[2]).abs() < 1e-5 * hs, "{s:?} yy");
         }
+    }
+
+    /// The periodic spline (Numerical Recipes' cyclic tridiagonal solve) through one period
+    /// of a cosine: it interpolates the samples to round-off, matches the cosine between
+    /// them to the cubic spline's O(h⁴) error ((5/384)h⁴ max|y''''| ≈ 1.9e-5 at 32 knots;
+    /// bound 5e-5), and its height, slope and curvature are continuous across the wrap to
+    /// round-off. The natural spline's zero end curvature (the cosine's is −k²) misses the
+    /// same curve near the ends by far more, so the test can fail.
+    #[test]
+    fn periodic_profile_spline_is_seamless() {
+        let n = 32;
+        let len = 1.0;
+        let h = len / n as f64;
+        let k = 2.0 * std::f64::consts::PI / len;
+        let z: Vec<f64> = (0..n).map(|i| (k * i as f64 * h).cos()).collect();
+        let o = Obstacle::periodic_profile(h, &z);
+        for (i, zi) in z.iter().enumerate() {
+            assert!((o.at(i as f64 * h, 0.0).height - zi).abs() < 1e-14);
+        }
+        let worst = (0..10 * n)
+            .map(|i| {
+                let x = (i as f64 + 0.5) * len / (10 * n) as f64;
+                (o.at(x, 0.0).height - (k * x).cos()).abs()
+            })
+            .fold(0.0f64, f64::max);
+        assert!(worst < 5e-5, "periodic spline error {worst:e}");
+        let e = 1e-9;
+        let (a, b) = (o.at(len - e, 0.0), o.at(e, 0.0));
+        assert!((a.height - b.height).abs() < 1e-8);
+        assert!((a.gradient[0] - b.gradient[0]).abs() < 1e-6);
+        assert!((a.hessian[0] - b.hessian[0]).abs() < 1e-5 * k * k);
+        // a shift by whole periods is the same surface
+        let p = o.at(0.3 * h, 0.0).height;
+        assert!((o.at(0.3 * h + 3.0 * len, 0.0).height - p).abs() < 1e-12);
+        assert!((o.at(0.3 * h - 2.0 * len, 0.0).height - p).abs() < 1e-12);
+        // the natural spline through the same samples (with the seam sample) misses the
+        // cosine near the ends
+        let mut zn = z.clone();
+        zn.push(z[0]);
+        let natural = Obstacle::profile(h, zn, true);
+        let x = 0.5 * h;
+        assert!((natural.at(x, 0.0).height - (k * x).cos()).abs() > 10.0 * worst);
     }
 
     /// The spline interpolates its samples exactly.

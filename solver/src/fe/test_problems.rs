@@ -482,8 +482,43 @@ pub fn sliding_cell(
     speed: f64,
     slide_periods: f64,
 ) -> FeProblem {
-    use super::contact::{Contact, Obstacle};
-    let length = pitch * periods as f64;
+    let obstacle = super::contact::Obstacle::Hemispheres {
+        radius,
+        pitch,
+        rows: false,
+    };
+    sliding_cell_over(
+        law,
+        obstacle,
+        pitch * periods as f64,
+        height,
+        [nx, ny],
+        indentation,
+        t_press,
+        speed,
+        slide_periods * pitch,
+    )
+}
+
+/// The 2-D periodic sliding cell of [`sliding_cell`] over any rigid `obstacle` periodic with
+/// the cell's `length` (a hemisphere row, or one period of a random profile,
+/// [`super::contact::Obstacle::periodic_profile`]): `elements` = (along x, through the
+/// height), graded ×4 towards the contact face; the obstacle rises by `indentation` over
+/// `t_press`, then slides `slide` (m) along x at `speed`.
+#[allow(clippy::too_many_arguments)]
+pub fn sliding_cell_over(
+    law: Law,
+    obstacle: super::contact::Obstacle,
+    length: f64,
+    height: f64,
+    elements: [usize; 2],
+    indentation: f64,
+    t_press: f64,
+    speed: f64,
+    slide: f64,
+) -> FeProblem {
+    use super::contact::Contact;
+    let [nx, ny] = elements;
     let mesh = quad_block([length, height], [nx, ny], 4.0);
     let dirichlet = clamped(&mesh, Face::Top, 0);
     let periodic = mesh
@@ -492,15 +527,11 @@ pub fn sliding_cell(
         .filter(|(s, _)| !dirichlet.iter().any(|d| d.node == *s))
         .collect();
     let h = length / nx as f64;
-    let t_end = t_press + slide_periods * pitch / speed;
+    let t_end = t_press + slide / speed;
     let contact = Contact {
         nodes: mesh.face(Face::Bottom),
-        obstacle: Obstacle::Hemispheres {
-            radius,
-            pitch,
-            rows: false,
-        },
-        // The lattice's cap tops start at the rubber (height 0 = −R + R), then rise and slide.
+        obstacle,
+        // The obstacle's tops start at the rubber (height 0), then rise and slide.
         motion: vec![
             [0.0, 0.0, 0.0, 0.0],
             [t_press, 0.0, 0.0, indentation],

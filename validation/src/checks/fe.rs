@@ -8,7 +8,7 @@ use skid_solver::fe::element::{evaluate, ElementState, Geometry};
 use skid_solver::fe::sliding::{friction, Friction};
 use skid_solver::fe::test_problems::{
     affine_patch, cantilever, hertz_cylinder, laws, periodic_shear, pressure_loaded, sheared_patch,
-    sliding_cell, stretched_block, unit_block,
+    sliding_cell, sliding_cell_over, stretched_block, unit_block,
 };
 use skid_solver::fe::{solve, Amplitude, FeNumerics, FeProblem, Kind, Law, Model, Volumetric};
 use skid_solver::material::{Material, MaterialInput, OgdenRoxburgh, PronyTerm};
@@ -582,6 +582,77 @@ fn slide_rubber(
     ))
 }
 
+/// A 2-D sliding cell one period of a random pavement profile long (issue #7's non-hemisphere
+/// pavements; the pavement of the `fe-random-2d` exercise scene: Gaussian heights, 0.2 mm rms,
+/// ℓ = 1 mm, a 10 mm period sampled at 0.25 mm, seed 11, as the periodic-spline
+/// [`ProfileCell`]): 4 mm of the synthetic rubber (40 × 4 Q4, one element per sample), a rigid
+/// plate pressed to 24 psi over 1 s, then slid two periods at 30 mph in 320 steps per period;
+/// friction over the last period. `visco = false` drops the Prony branches. Cached.
+fn profile_run(visco: bool) -> Result<(Friction, f64), String> {
+    use skid_solver::fe::contact::ProfileCell;
+    use skid_solver::surface::{
+        generate, GaussianAmplitude, GaussianParams, Grid, Surface, SurfaceParams,
+    };
+    use std::sync::OnceLock;
+    static RUNS: [OnceLock<Result<(Friction, f64), String>>; 2] =
+        [OnceLock::new(), OnceLock::new()];
+    RUNS[usize::from(visco)]
+        .get_or_init(|| {
+            let surface = generate(&SurfaceParams::Gaussian(GaussianParams {
+                amplitude: GaussianAmplitude::Rms(2e-4),
+                correlation_length: Some(1e-3),
+                grid: Grid {
+                    length: 1e-2,
+                    width: None,
+                    spacing: 2.5e-4,
+                    seed: 11,
+                },
+            }))
+            .map_err(|e| e.to_string())?;
+            let Surface::Profile(profile) = surface else {
+                return Err("expected a profile".into());
+            };
+            let cell = ProfileCell::new(&profile);
+            let p4 = skid_solver::test_problems::prony4();
+            let m = Material::resolve(&MaterialInput {
+                e_inf: Some(p4.e_inf),
+                prony: if visco { p4.terms } else { Vec::new() },
+                poisson: Some(0.4995),
+                ..Default::default()
+            })
+            .map_err(|e| e.to_string())?;
+            let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+            let (speed, t_press, per, periods) = (13.4112, 1.0, 320usize, 2usize);
+            let problem = skid_solver::fe::test_problems::pressure_loaded(
+                sliding_cell_over(
+                    law,
+                    cell.obstacle.clone(),
+                    cell.period,
+                    4e-3,
+                    [40, 4],
+                    0.0,
+                    t_press,
+                    speed,
+                    periods as f64 * cell.period,
+                ),
+                165_474.0,
+                t_press,
+                1e-3 * cell.rms,
+            );
+            let contact = problem.contact.clone().ok_or("contact")?;
+            let model = Model::new(problem).map_err(|e| e.to_string())?;
+            let mut times: Vec<f64> = (1..=10).map(|i| t_press * i as f64 / 10.0).collect();
+            for i in 1..=periods * per {
+                times.push(t_press + (i as f64 / per as f64) * cell.period / speed);
+            }
+            let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
+            let f = friction(&sol, &contact, 2, cell.period).ok_or("no sliding window")?;
+            let balance = sol.steps.last().ok_or("no steps")?.energy_balance_error();
+            Ok((f, balance.abs()))
+        })
+        .clone()
+}
+
 /// Sliding friction of a standard linear solid against speed (issue #7: "the friction
 /// coefficient against speed has its maximum where v·τ is comparable to the contact
 /// width"; Hunter 1961, J. Appl. Mech. 28, for a rigid cylinder rolling on a viscoelastic
@@ -665,6 +736,9 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.rubber_energy_balance", source: "W_ext (reactions + contact work on the rubber) = stored + dissipated, whole run", tolerance: 1e-3, justification: "trapezoidal work in time: O(Δt²), 1.3e-4 measured", measure: || sliding_run(true).map(|r| r.1) },
         Check { id: "fe.sliding.sls_peak_speed", source: "issue #7 (Hunter 1961; Persson): sliding over R = 1 mm cylinders with one Maxwell branch (τ = 0.1 ms): μ_F(v) peaks where v·τ is comparable to the contact half-width a; error |log₁₀(v_peak τ/a)|", tolerance: 1.0, justification: "'comparable' as within a decade: the half-space closed form does not cover this lattice and 2 mm layer; the SLS loss tangent peaks at ωτ = √(E∞/E₀) = 0.5 and a contact of half-width a excites ω ≈ πv/(2a), which puts the peak near vτ/a = 1/π (−0.50 decades) — measured −0.49", measure: sls_friction_peak },
         Check { id: "fe.sliding.rubber_energy_balance_fine", source: "issue #7: work of the drive on the rubber = dissipated + change in stored energy to 1e-4 over a sliding run (W_ext vs stored + dissipated, whole run), the cell of fe.sliding.rubber_energy_balance at 80 steps per pitch (the full level's default)", tolerance: 1e-4, justification: "the issue's bound; trapezoidal work in time: 1.3e-4 at 20 steps per pitch, 1.7e-5 at 80 (order ≈ 1.5: contact nodes switching between steps cost part of the second order)", measure: || slide(true, None, 80).map(|r| r.1) },
+        Check { id: "fe.sliding.random_profile_elastic_limit", source: "§2.2.5 on a random pavement (§2.2.3): without viscoelasticity, steady sliding over one period of a periodic random profile (Gaussian, 0.2 mm rms, ℓ = 1 mm, periodic cubic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-4, justification: "a time-discretisation residue: 6.4e-5 measured at 320 steps per period, 1.6e-6 at 640 (μ_E is 0 exactly: no branches); a seam at the period's wrap or a spline kink would leave a net force that does not fall with the step", measure: || profile_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
+        Check { id: "fe.sliding.random_profile_energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T/F_N over the last period of the random-profile cell (fe-random-2d's pavement, synthetic rubber, 24 psi, 30 mph)", tolerance: 0.02, justification: "the issue's bound; at 8 steps per element crossing they differ by the O(Δs²) force average and the window's stored-energy change (1.7 % measured; 1.4 % at 16 steps per element, 5.8 % at 2)", measure: || profile_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
+        Check { id: "fe.sliding.random_profile_energy_balance", source: "W_ext = stored + dissipated over the whole random-profile sliding run (press and two periods)", tolerance: 1e-3, justification: "trapezoidal work in time: 1.7e-4 measured at 8 steps per element crossing, 2.4e-5 at 16", measure: || profile_run(true).map(|r| r.1) },
         Check { id: "fe.energy.hyperelastic", source: "W_ext = Ψ for a hyperelastic path (λ = 1 → 3)", tolerance: 1e-6, justification: "trapezoidal work, 2000 steps: O(Δλ²)/12 ≈ 1e-7", measure: energy_hyperelastic },
     ]
 }
