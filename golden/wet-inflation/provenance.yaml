@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-inflation
 tool_version: 0.1.0
-commit: 2797492f8fd767dd5ba8291271f83031e924dffe
+commit: f0866e4904b539bc60b7c136c786d54a9d57ed4a
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-inflation
 seed: 314

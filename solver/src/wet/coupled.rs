@@ -238,6 +238,21 @@ pub struct Pattern {
     values: Vec<f64>,
     scratch: MemBuffer,
     entries: usize,
+    /// Assembly-order indices of the entries in the kept (mass and bed) rows: the entries
+    /// of the condensed system ([`newton_step`]), in the order of `slots`.
+    kept: Vec<u32>,
+}
+
+/// Row or slot of the condensed system for a full row or column: node k's mass row and its
+/// (P, ϑ) pair → 2k, its bed row and its (W, C) pair → 2k + 1.
+fn condensed(full: usize) -> usize {
+    2 * (full / FIELDS) + usize::from(full % FIELDS >= 2)
+}
+
+/// A kept row of the condensed system: mass (field 0) or bed (field 2); the cavitation (1)
+/// and contact (3) rows are eliminated.
+fn kept_row(full: usize) -> bool {
+    full.is_multiple_of(2)
 }
 
 /// Residual (scaled), Jacobian values in assembly order, the H0 column and the load row.
@@ -599,11 +614,26 @@ impl std::fmt::Debug for Pattern {
 }
 
 impl Pattern {
-    fn new(lin: &Linearised, n: usize) -> Result<Pattern, WetError> {
+    /// The condensed system's pattern (2 unknowns per node, [`newton_step`]) from the full
+    /// linearisation's entries; the same for every choice of eliminated unknowns, because both
+    /// members of a pair map to one slot.
+    fn new(lin: &Linearised, n_full: usize) -> Result<Pattern, WetError> {
         let sing = |e: String| WetError::Singular { reason: e };
-        let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &lin.pairs)
+        let n = n_full / FIELDS * 2;
+        let kept: Vec<u32> = (0..lin.pairs.len())
+            .filter(|&i| kept_row(lin.pairs[i].row))
+            .map(|i| i as u32)
+            .collect();
+        let pairs: Vec<Pair<usize, usize>> = kept
+            .iter()
+            .map(|&i| {
+                let p = lin.pairs[i as usize];
+                Pair::new(condensed(p.row), condensed(p.col))
+            })
+            .collect();
+        let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
             .map_err(|e| sing(format!("{e:?}")))?;
-        let slots = crate::sparse::csc_slots(&symbolic, &lin.pairs).map_err(sing)?;
+        let slots = crate::sparse::csc_slots(&symbolic, &pairs).map_err(sing)?;
         let lu = factorize_symbolic_lu(symbolic.as_ref(), Default::default())
             .map_err(|e| sing(format!("{e:?}")))?;
         let par = Par::Seq;
@@ -619,6 +649,7 @@ impl Pattern {
             numeric: NumericLu::new(),
             scratch,
             entries: lin.values.len(),
+            kept,
         })
     }
 }
@@ -639,14 +670,88 @@ fn converged(lin: &Linearised, tol: f64) -> bool {
             .all(|(r, f)| r.abs() <= tol.max(*f))
 }
 
-/// Newton step (dx over the 4n unknowns, dH0) from a linearisation.
+/// Newton step (dx over the 4n unknowns, dH0) from a linearisation, by condensing each
+/// node's two complementarity rows first (as FBNS-type solvers do; Woloszynski et al. 2015).
+///
+/// The cavitation row of node k involves only its (P, ϑ) pair and the contact row only its
+/// (W, C) pair and H0: each row gives one member of its pair as an affine function of the
+/// other, $\delta e = \gamma + \beta\,\delta u + \delta_0\,\delta H_0$, which is substituted
+/// into the mass and bed rows. The eliminated member is the one whose Fischer–Burmeister
+/// partial is ≥ 1/4 (ϑ, resp. C, when possible; the smoothed partials sum to at least
+/// 2 − √2, so one of them always is). The condensed system has 2 unknowns per node (the
+/// survivor of each pair; both members share a slot, so its pattern does not depend on the
+/// choice) and the bordered H0 row and column; its LU is ≈ 3× cheaper than the full one's.
+/// The step equals the full system's up to round-off (test `condensed_step_equals_full_step`).
+#[allow(non_snake_case)]
 fn newton_step(lin: &Linearised, pat: &mut Pattern) -> Result<(Vec<f64>, f64), WetError> {
     let sing = |e: String| WetError::Singular { reason: e };
-    let n = lin.residual.len();
+    let n_full = lin.residual.len();
     if lin.values.len() != pat.entries {
         return Err(sing("Jacobian pattern changed between iterations".into()));
     }
-    crate::sparse::scatter(&pat.slots, &lin.values, &mut pat.values);
+    let nodes = n_full / FIELDS;
+    // the complementarity rows' entries: [on the kept-slot partner, on itself] per pair
+    let mut local = vec![[0.0f64; 2]; 2 * nodes];
+    for (p, v) in lin.pairs.iter().zip(&lin.values) {
+        if !kept_row(p.row) {
+            let pair = condensed(p.row);
+            if p.col == p.row {
+                local[pair][1] += v;
+            } else if p.col + 1 == p.row {
+                local[pair][0] += v;
+            } else {
+                return Err(sing(format!(
+                    "complementarity row {} has an entry in column {}",
+                    p.row, p.col
+                )));
+            }
+        }
+    }
+    // every unknown c as γ_c + m_c·y[slot c] + d_c·δH0 (kept: 0, 1, 0)
+    let (mut g, mut m, mut d) = (vec![0.0; n_full], vec![1.0; n_full], vec![0.0; n_full]);
+    for (pair, &[on_partner, on_self]) in local.iter().enumerate() {
+        // the pair's complementarity row, its lower member (P or W) and upper (ϑ or C)
+        let row = FIELDS * (pair / 2) + 2 * (pair % 2) + 1;
+        let (lower, upper) = (row - 1, row);
+        let (e, coef, other) = if on_self.abs() >= 0.25 {
+            (upper, on_self, on_partner)
+        } else {
+            (lower, on_partner, on_self)
+        };
+        if !(coef.abs() > 0.0) {
+            return Err(sing(format!("complementarity row {row} has no pivot")));
+        }
+        g[e] = -lin.residual[row] / coef;
+        m[e] = -other / coef;
+        d[e] = -lin.approach_column[row] / coef;
+    }
+    // the condensed rows: −F, the H0 column, and the values through the pattern's slots
+    let n = 2 * nodes;
+    let mut rhs = vec![0.0; n];
+    let mut col = vec![0.0; n];
+    for r in (0..n_full).filter(|&r| kept_row(r)) {
+        rhs[condensed(r)] = -lin.residual[r];
+        col[condensed(r)] = lin.approach_column[r];
+    }
+    pat.values.fill(0.0);
+    for (&i, &slot) in pat.kept.iter().zip(&pat.slots) {
+        let (p, v) = (lin.pairs[i as usize], lin.values[i as usize]);
+        pat.values[slot as usize] += v * m[p.col];
+        let r = condensed(p.row);
+        rhs[r] -= v * g[p.col];
+        col[r] += v * d[p.col];
+    }
+    // the load row: L'·y + e0·δH0 = −(load residual + Σ L γ)
+    let mut L = vec![0.0; n];
+    let (mut lres, mut e0) = (lin.load_residual, 0.0);
+    for c in 0..n_full {
+        let l = lin.load_row[c];
+        if l != 0.0 {
+            L[condensed(c)] += l * m[c];
+            lres += l * g[c];
+            e0 += l * d[c];
+        }
+    }
     let a = SparseColMatRef::new(pat.symbolic.as_ref(), &pat.values);
     let par = Par::Seq;
     let lu = pat
@@ -659,23 +764,22 @@ fn newton_step(lin: &Linearised, pat: &mut Pattern) -> Result<(Vec<f64>, f64), W
             Default::default(),
         )
         .map_err(|e| sing(format!("{e:?}")))?;
-    let mut sol = Mat::from_fn(n, 2, |i, c| {
-        if c == 0 {
-            -lin.residual[i]
-        } else {
-            lin.approach_column[i]
-        }
-    });
+    let mut sol = Mat::from_fn(n, 2, |i, c| if c == 0 { rhs[i] } else { col[i] });
     lu.solve_in_place_with_conj(Conj::No, sol.as_mut(), par, MemStack::new(&mut pat.scratch));
-    let cy: f64 = (0..n).map(|i| lin.load_row[i] * sol[(i, 0)]).sum();
-    let cz: f64 = (0..n).map(|i| lin.load_row[i] * sol[(i, 1)]).sum();
+    let cy: f64 = (0..n).map(|i| L[i] * sol[(i, 0)]).sum();
+    let cz: f64 = (0..n).map(|i| L[i] * sol[(i, 1)]).sum::<f64>() - e0;
     if !(cz.abs() > 0.0 && cz.is_finite()) {
         return Err(sing(format!(
             "load balance insensitive to the approach (c·A⁻¹b = {cz:e})"
         )));
     }
-    let dh0 = (lin.load_residual + cy) / cz;
-    let dx: Vec<f64> = (0..n).map(|i| sol[(i, 0)] - sol[(i, 1)] * dh0).collect();
+    let dh0 = (lres + cy) / cz;
+    let dx: Vec<f64> = (0..n_full)
+        .map(|c| {
+            let y = sol[(condensed(c), 0)] - sol[(condensed(c), 1)] * dh0;
+            g[c] + m[c] * y + d[c] * dh0
+        })
+        .collect();
     if dx.iter().any(|v| !v.is_finite()) || !dh0.is_finite() {
         return Err(sing("non-finite Newton step".into()));
     }
@@ -875,6 +979,68 @@ mod tests {
             // the state is not a solution: the balance is far from closed, so the identity
             // is not met trivially
             assert!(b.relative_error() > 1e-3, "{scheme:?}: {b:?}");
+        }
+    }
+
+    /// The condensed Newton step ([`newton_step`]: the complementarity rows eliminated node by
+    /// node, a 2n system) equals the full bordered system's step, solved densely with partial
+    /// pivoting, to round-off (1e-9 of the step's size: both are direct solves of a system
+    /// whose scaled condition number is ≲ 1e6), on rough, partly cavitated, partly touching
+    /// states where both choices of eliminated unknown occur, steady and transient. A wrong
+    /// sign or a dropped H0 term in the condensation moves the step by O(1).
+    #[test]
+    fn condensed_step_equals_full_step() {
+        for (scheme, transient) in [(FluxScheme::Upwind, false), (FluxScheme::Upwind2, true)] {
+            let mut rng = Lcg(4242);
+            let (t, rough, mut s) = rough_start(10, 6, scheme, &mut rng);
+            let n = t.len();
+            for k in 0..n {
+                s.pressure[k] = if rng.next() < 0.6 { rng.next() } else { 0.0 };
+                s.cavity[k] = if s.pressure[k] == 0.0 {
+                    0.5 * rng.next()
+                } else {
+                    1e-3 * rng.next()
+                };
+                s.contact[k] = if rng.next() < 0.3 { rng.next() } else { 0.0 };
+                s.deflection[k] += 2.0 * t.min_film * rng.next();
+            }
+            let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.05).collect();
+            let sys = test_system(&t, &rough, transient.then_some(&old[..]));
+            let lin = assemble(&sys, &s, true);
+            // both eliminations occur: P eliminated where ϑ's partial is small, and W where
+            // C's is
+            let small = |field: usize| {
+                lin.pairs
+                    .iter()
+                    .zip(&lin.values)
+                    .filter(|(p, v)| p.row == p.col && p.row % FIELDS == field && v.abs() < 0.25)
+                    .count()
+            };
+            assert!(small(1) > 0 && small(3) > 0, "{} {}", small(1), small(3));
+            let mut pattern = Pattern::new(&lin, lin.residual.len()).unwrap();
+            let (dx, dh0) = newton_step(&lin, &mut pattern).unwrap();
+            let nf = lin.residual.len();
+            let mut a = Mat::<f64>::zeros(nf + 1, nf + 1);
+            for (p, v) in lin.pairs.iter().zip(&lin.values) {
+                a[(p.row, p.col)] += v;
+            }
+            let mut b = Mat::<f64>::zeros(nf + 1, 1);
+            for i in 0..nf {
+                a[(i, nf)] = lin.approach_column[i];
+                a[(nf, i)] = lin.load_row[i];
+                b[(i, 0)] = -lin.residual[i];
+            }
+            b[(nf, 0)] = -lin.load_residual;
+            use faer::linalg::solvers::Solve;
+            let full = a.partial_piv_lu().solve(&b);
+            let size = (0..=nf).fold(0.0f64, |m, i| m.max(full[(i, 0)].abs()));
+            let worst = (0..nf)
+                .map(|i| (dx[i] - full[(i, 0)]).abs())
+                .fold((dh0 - full[(nf, 0)]).abs(), f64::max);
+            assert!(
+                worst <= 1e-9 * size,
+                "{scheme:?} transient {transient}: condensed vs full step differ by {worst:e} (size {size:e})"
+            );
         }
     }
 
