@@ -48,7 +48,7 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     (
         "wet_tire_steady_48x48",
         "coupled tire film, steady smooth, 49² nodes (dry contact + Newton)",
-        "50 ms on 101² (#5); 101² is ~10 s, not benched",
+        "50 ms on 101² (#5); 101² takes 2.6 s in a skid run (session 6), not benched",
     ),
     (
         "wet_pad_steady_100x100",
