@@ -25,6 +25,15 @@ water: { depth: 1 mm }
 conditions:
   speed: [45 mph]
 analyses: [wet]
+# Numerics (skid's choice, docs/models/wet.md "§3.6 scenes' full level"): the full level runs
+# 40 × 40 cells and 120 steps, not the dissertation's 100 × 100 and 1500 — on this pavement
+# 64² does not converge (wet-speed at 30 and 60 mph) and 100² × 1500 would take about half an
+# hour per point (≈ 1 s per step, estimated from the 101² steady solve's 60 ms per Newton
+# iteration); the drag
+# converges to first order in the cell size (16/24/40 cells at 30 mph: 21.29/20.51/19.91 N,
+# Richardson limit ≈ 19.0 N, so 40 cells are ≈ 5 % high). ci keeps 16 × 16 and 24 steps.
+numerics:
+  wet: { grid: { full: 40 }, steps: { full: 120 } }
 sweep:
   path: tire.width
   values: [80 mm, 85 mm, 90 mm, 95 mm, 100 mm, 105 mm]

@@ -913,6 +913,33 @@ mod tests {
         (t, rough, s)
     }
 
+    /// A rough, partly cavitated, partly touching state on a 10 × 6 film: P > 0 at a fraction
+    /// `pressured` of the nodes (ϑ ≲ 1e-3 there, up to 0.5 elsewhere), contact pressure at
+    /// ≈ 30 %, the bed lifted by up to 2 H_min — away from every kink, so that derivatives and
+    /// linear solves can be compared.
+    fn touching_state(
+        scheme: FluxScheme,
+        pressured: f64,
+        rng: &mut Lcg,
+    ) -> (TireFilm, Vec<f64>, FilmState) {
+        let (t, rough, mut s) = rough_start(10, 6, scheme, rng);
+        for k in 0..t.len() {
+            s.pressure[k] = if rng.next() < pressured {
+                rng.next()
+            } else {
+                0.0
+            };
+            s.cavity[k] = if s.pressure[k] == 0.0 {
+                0.5 * rng.next()
+            } else {
+                1e-3 * rng.next()
+            };
+            s.contact[k] = if rng.next() < 0.3 { rng.next() } else { 0.0 };
+            s.deflection[k] += 2.0 * t.min_film * rng.next();
+        }
+        (t, rough, s)
+    }
+
     /// The steady system over `rough`, or a transient one (ΔT = 0.05) from `old` fluxes.
     fn test_system<'a>(t: &'a TireFilm, rough: &'a [f64], old: Option<&'a [f64]>) -> System<'a> {
         System {
@@ -992,18 +1019,7 @@ mod tests {
     fn condensed_step_equals_full_step() {
         for (scheme, transient) in [(FluxScheme::Upwind, false), (FluxScheme::Upwind2, true)] {
             let mut rng = Lcg(4242);
-            let (t, rough, mut s) = rough_start(10, 6, scheme, &mut rng);
-            let n = t.len();
-            for k in 0..n {
-                s.pressure[k] = if rng.next() < 0.6 { rng.next() } else { 0.0 };
-                s.cavity[k] = if s.pressure[k] == 0.0 {
-                    0.5 * rng.next()
-                } else {
-                    1e-3 * rng.next()
-                };
-                s.contact[k] = if rng.next() < 0.3 { rng.next() } else { 0.0 };
-                s.deflection[k] += 2.0 * t.min_film * rng.next();
-            }
+            let (t, rough, s) = touching_state(scheme, 0.6, &mut rng);
             let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.05).collect();
             let sys = test_system(&t, &rough, transient.then_some(&old[..]));
             let lin = assemble(&sys, &s, true);
@@ -1052,19 +1068,9 @@ mod tests {
         for (scheme, transient) in [(FluxScheme::Upwind, false), (FluxScheme::Upwind2, true)] {
             // deterministic pseudo-random fields
             let mut rng = Lcg(12345);
-            let (t, rough, mut s) = rough_start(10, 6, scheme, &mut rng);
+            let (t, rough, s) = touching_state(scheme, 0.7, &mut rng);
             let n = t.len();
             let mut rnd = || rng.next();
-            for k in 0..n {
-                s.pressure[k] = if rnd() < 0.7 { rnd() } else { 0.0 };
-                s.cavity[k] = if s.pressure[k] == 0.0 {
-                    0.5 * rnd()
-                } else {
-                    1e-3 * rnd()
-                };
-                s.contact[k] = if rnd() < 0.3 { rnd() } else { 0.0 };
-                s.deflection[k] += 2.0 * t.min_film * rnd();
-            }
             let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.1).collect();
             let sys = test_system(&t, &rough, transient.then_some(&old[..]));
             let lin = assemble(&sys, &s, true);
