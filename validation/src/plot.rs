@@ -50,6 +50,45 @@ const COLORS: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The corner of the plot whose box (the outer 35 % of the width, 25 % of the height) holds
+/// the fewest data points, for the legend — a fixed corner hid the first point of a falling
+/// curve (Fig. 3.13a). Ties keep the order upper left, upper right, lower right, lower left.
+fn legend_corner(
+    series: &[Series],
+    (x0, x1, xs): (f64, f64, Scale),
+    (y0, y1, ys): (f64, f64, Scale),
+) -> SeriesLabelPosition {
+    let unit = |v: f64, lo: f64, hi: f64, s: Scale| match s {
+        Scale::Log => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+        Scale::Linear => (v - lo) / (hi - lo),
+    };
+    let pts: Vec<(f64, f64)> = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .map(|p| (unit(p.0, x0, x1, xs), unit(p.1, y0, y1, ys)))
+        .collect();
+    let corners = [
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let count = |right: bool, upper: bool| {
+        pts.iter()
+            .filter(|(u, v)| {
+                (if right { *u >= 0.65 } else { *u <= 0.35 })
+                    && (if upper { *v >= 0.75 } else { *v <= 0.25 })
+            })
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|&(_, right, upper)| count(right, upper))
+        .map(|(pos, _, _)| pos)
+        .expect("four corners")
+}
+
 /// Render a plot to SVG text.
 pub fn svg(
     title: &str,
@@ -106,11 +145,7 @@ pub fn svg(
                             .ok();
                     }
                 }
-                let pos = if ys == Scale::Log {
-                    SeriesLabelPosition::LowerRight
-                } else {
-                    SeriesLabelPosition::UpperLeft
-                };
+                let pos = legend_corner(series, (x0, x1, xs), (y0, y1, ys));
                 chart
                     .configure_series_labels()
                     .position(pos)
@@ -142,6 +177,38 @@ pub fn svg(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The legend avoids the data: a falling curve starts in the upper left, so the legend
+    /// goes to the upper right; a rising one keeps the upper left; a curve filling both upper
+    /// corners sends it down.
+    #[test]
+    fn legend_takes_the_emptiest_corner() {
+        let series = |points: Vec<(f64, f64)>| {
+            vec![Series {
+                name: "s".into(),
+                points,
+                markers: true,
+            }]
+        };
+        let corner = |pts: Vec<(f64, f64)>| {
+            let s = series(pts);
+            let x = range(s[0].points.iter().map(|p| p.0), Scale::Linear);
+            let y = range(s[0].points.iter().map(|p| p.1), Scale::Linear);
+            legend_corner(&s, (x.0, x.1, Scale::Linear), (y.0, y.1, Scale::Linear))
+        };
+        let falling: Vec<(f64, f64)> = (0..10).map(|i| (i as f64, 10.0 - i as f64)).collect();
+        let rising: Vec<(f64, f64)> = (0..10).map(|i| (i as f64, i as f64)).collect();
+        let arch = vec![
+            (0.0, 10.0),
+            (1.0, 10.0),
+            (5.0, 0.0),
+            (9.0, 10.0),
+            (10.0, 10.0),
+        ];
+        assert!(matches!(corner(falling), SeriesLabelPosition::UpperRight));
+        assert!(matches!(corner(rising), SeriesLabelPosition::UpperLeft));
+        assert!(matches!(corner(arch), SeriesLabelPosition::LowerRight));
+    }
 
     #[test]
     fn renders_text_and_paths() {

@@ -32,9 +32,9 @@ pub struct Figure {
     pub missing: Option<Missing>,
 }
 
-const FE: Missing = Missing::Data("the FE sliding cell runs (issue #7, in progress; exercise scene fe-sliding-2d), but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
+const FE: Missing = Missing::Data("the FE sliding cell runs (issue #7, in progress; exercise scenes fe-sliding-2d on hemispheres, fe-random-2d on a random profile), but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FE_WATER: Missing = Missing::Data("the FE water-level seal (§1.8.3: effective surface max(r, water level)) is in the sliding procedure, but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
-const FIELD: Missing = Missing::Data("the field measurements are only in figures the text copy lacks (golden/field/README.md); skid's model drag at the field conditions is in the default scene's wet.csv (lwst-wet-field, converged at the ci level)");
+const FIELD: Missing = Missing::Data("the field measurements are only in figures the text copy lacks (golden/field/README.md); skid's model drag at the field conditions is in the default scene's wet.csv (lwst-wet-field, converged at both levels)");
 const SBR: Missing = Missing::Data("the dissertation's SBR constants are not printed and no citable SBR data set is in skid yet (docs/materials.md); the field measurements are only in figures the text copy lacks");
 
 /// Every figure issue #8 lists, in the dissertation's order.
@@ -494,7 +494,10 @@ fn fig_3_15(level: Level) -> Result<Produced, RunError> {
             if falling(total) {
                 "agrees: the total drag falls with speed".into()
             } else if rising(total) {
-                "does not agree: the total drag rises with speed (almost all of it is the viscous shear ηV/h_min over the contact, since the film lifts ≈ 1 N of the load)".into()
+                format!(
+                    "does not agree: the total drag rises with speed (almost all of it is the viscous shear ηV/h_min over the contact: the film lifts at most {:.1} N of the load)",
+                    c.lift.iter().fold(0.0f64, |m, p| m.max(p.1))
+                )
             } else {
                 "does not agree: the total drag is not monotone in speed".into()
             }
@@ -896,10 +899,12 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
 /// Figs. 3.13a/b (§3.5): the drag of the rough transient (25 psi, 80 mm, 0.1 mm roughness,
 /// 30 mph; the §3.6 pavement and 1 mm of water of `wet-speed`) against the grid (a, the
 /// steps one domain crossing plus 8, or 1500 at the full level) and against the number of
-/// time steps at a fixed grid (b). The full level runs the dissertation's ladders (grid
-/// 25–201; 250–3000 steps on 100 cells) — hours with the present Newton cost; the ci level
-/// runs small ladders that say nothing about the dissertation's range and the verdict says
-/// so.
+/// time steps at a fixed grid (b). The dissertation's ladders (grid 25–201; 250–3000 steps
+/// on 100 cells) are out of reach: on this pavement 64² does not converge and 100² × 1500
+/// would take about half an hour per point (docs/models/wet.md, "§3.6 scenes' full level").
+/// The full level runs the ladders up to the scenes' production resolution instead — grid
+/// 16/24/32/40 with three domain crossings of steps, and 80/120/240/480 steps on 40 cells —
+/// and the ci level small ones; the verdict says which range was covered.
 fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     let name = "wet-speed";
     let set = crate::cli::load_scene(name, Some(level))?;
@@ -910,12 +915,9 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     let full = level == Level::Full;
     let ladder: Vec<(usize, usize)> = match (grid_ladder, full) {
         (true, false) => [8, 12, 16, 20].iter().map(|&g| (g, g + 8)).collect(),
-        (true, true) => [25, 50, 100, 150, 201].iter().map(|&g| (g, 1500)).collect(),
+        (true, true) => [16, 24, 32, 40].iter().map(|&g| (g, 3 * g)).collect(),
         (false, false) => [20, 24, 32, 48].iter().map(|&n| (16, n)).collect(),
-        (false, true) => [250, 500, 1000, 1500, 2000, 3000]
-            .iter()
-            .map(|&n| (100, n))
-            .collect(),
+        (false, true) => [80, 120, 240, 480].iter().map(|&n| (40, n)).collect(),
     };
     let (id, x_column, x_label) = if grid_ladder {
         (
@@ -978,12 +980,16 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
             "cannot tell at this level: the ladder {range} is far below the dissertation's; the drag changes by {:.2} % between its last two points",
             100.0 * c
         ),
+        (true, Some(c), true) if grid_ladder => format!(
+            "cannot tell: the dissertation's statement is about grids above 100 cells, beyond skid's reach on this pavement (64² does not converge; docs/models/wet.md); over {range} cells the drag converges to first order, changing by {:.2} % between the last two points",
+            100.0 * c
+        ),
         (true, Some(c), true) if c < 0.02 => format!(
-            "agrees: the drag changes by {:.2} % between the last two points of {range}",
+            "agrees at 40 cells: the drag changes by {:.2} % between the last two points of {range} steps (the dissertation's 250–3000 steps on 100 cells are out of reach)",
             100.0 * c
         ),
         (true, Some(c), true) => format!(
-            "does not agree: the drag still changes by {:.2} % between the last two points of {range}",
+            "does not agree: the drag still changes by {:.2} % between the last two points of {range} (the dissertation's range is out of reach)",
             100.0 * c
         ),
         (_, None, true) => "cannot tell: fewer than two points".into(),
