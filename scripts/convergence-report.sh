@@ -55,9 +55,40 @@ MD
 the differences change sign, so no observed order is claimed (`skid converge` reports none
 for an oscillating ladder). The drag is almost all viscous shear over the contact at h_min,
 and the contact boundary moves across nodes as the grid is refined, so the drag carries a
-node-scale (first-order, sign-changing) error; the spread over 24–96 cells is ±2 %. The
-transient rough runs (§3.5's grid and time-step study) are not in this report yet: their
-ladders need the rough transient at full resolution (issue #5).
+node-scale (first-order, sign-changing) error; the spread over 24–96 cells is ±2 %.
+
+## Wet model: rough transient on the field pavement (`lwst-wet-field`, the default scene), total drag at 30 mph against grid cells (nominal order 1)
+
+The 2-D random surface of MTD 1.12 mm, cell-averaged, 6.5 mm of water, 120 time steps (the
+scene's full level; averaged after one domain crossing).
+
+`skid converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
+
+```
+MD
+  "$skid" converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 \
+    --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge --quiet 2>&1
+  cat <<'MD'
+```
+
+## Wet model: rough transient on the §3.6 pavement (`wet-speed`), total drag at 30 mph against grid cells (nominal order 1)
+
+0.1 mm rms, point-sampled, 1 mm of water, 25 psi, 80 mm, 120 time steps (the scene's full level).
+
+`skid converge wet-speed --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
+
+```
+MD
+  "$skid" converge wet-speed --param numerics.wet.grid --levels 16,24,32,40 \
+    --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge --quiet 2>&1
+  cat <<'MD'
+```
+
+Both ladders stop at 40 cells, the scenes' full level: on the §3.6 pavement 64² does not
+converge, and on the field pavement the film lift jumps from 2 N to 722 N at 48 cells, with
+nearly every step needing a fallback (docs/models/wet.md) — the dissertation's 25–201 cells
+are out of reach. Over 16–40 the drag fits D∞ + c/N (first order, as the upwind wedge and
+the contact edge are): 40 cells are ≈ 5 % above the extrapolate on both pavements.
 
 ## FE model: sliding cell on 2 mm hemispheres (`fe-sliding-2d`), friction at 30 mph against time steps per pitch
 

@@ -1,10 +1,14 @@
 //! `skid converge`: a refinement ladder over one numerics field, with the observed order
 //! and Richardson-extrapolated value (issue #8).
 //!
-//! For levels ℓ_1 < ℓ_2 < … with a constant ratio r = ℓ_{k+1}/ℓ_k and quantity Q_k, the
-//! observed order from three consecutive levels is
-//! $p = \ln(|Q_{k-2} - Q_{k-1}| / |Q_{k-1} - Q_k|)/\ln r$ and the Richardson extrapolate
-//! $Q_\infty = Q_k + (Q_k - Q_{k-1})/(r^p - 1)$; each level's error is |Q − Q_∞|.
+//! For levels ℓ_1 < ℓ_2 < … (h = 1/ℓ) and quantity Q_k, the observed order p from three
+//! consecutive levels solves $Q = Q_\infty + C h^p$ through them:
+//! $(Q_{k-2} - Q_{k-1})/(Q_{k-1} - Q_k) = (h_{k-2}^p - h_{k-1}^p)/(h_{k-1}^p - h_k^p)$
+//! (Celik et al. 2008, "Procedure for estimation and reporting of uncertainty due to
+//! discretization in CFD applications", J. Fluids Eng. 130, 078001: the non-constant-ratio
+//! form), which for a constant ratio r is $p = \ln(|Q_{k-2} - Q_{k-1}| / |Q_{k-1} - Q_k|)/\ln r$;
+//! the Richardson extrapolate is $Q_\infty = Q_k + (Q_k - Q_{k-1})/(r^p - 1)$ with
+//! r = ℓ_k/ℓ_{k−1}; each level's error is |Q − Q_∞|.
 
 use std::time::Instant;
 
@@ -85,7 +89,8 @@ pub fn ladder(
             rungs[n - 1].quantity,
         );
         let r = rungs[n - 1].level / rungs[n - 2].level;
-        match observed_order(a, b, c, r) {
+        let levels = [rungs[n - 3].level, rungs[n - 2].level, rungs[n - 1].level];
+        match observed_order(a, b, c, levels) {
             Some(p) if p > 0.0 => (Some(p), Some(c + (c - b) / (r.powf(p) - 1.0))),
             _ => (None, None),
         }
@@ -99,16 +104,42 @@ pub fn ladder(
     })
 }
 
-/// Observed order from three consecutive levels with refinement ratio `r`, or `None` when
-/// the differences change sign (an oscillating ladder is not in the asymptotic range, and
-/// |Q_{k−2} − Q_{k−1}| / |Q_{k−1} − Q_k| would give a meaningless order) or vanish.
-pub fn observed_order(a: f64, b: f64, c: f64, r: f64) -> Option<f64> {
+/// Observed order from three consecutive levels `levels` (ascending, h = 1/ℓ) with
+/// quantities a, b, c, or `None` when the differences change sign (an oscillating ladder is
+/// not in the asymptotic range, and the ratio of the differences would give a meaningless
+/// order), vanish, or need an order ≤ 0 or above 30. With x = h_b/h_c and y = h_a/h_b the
+/// difference ratio is $g(p) = x^p (y^p - 1)/(x^p - 1)$, increasing from ln y/ln x at p → 0:
+/// solved by bisection in p (exact $\ln R/\ln r$ for a constant ratio).
+pub fn observed_order(a: f64, b: f64, c: f64, levels: [f64; 3]) -> Option<f64> {
     let (d1, d2) = (a - b, b - c);
     if d1 * d2 <= 0.0 {
         return None;
     }
-    let p = (d1 / d2).ln() / r.ln();
-    p.is_finite().then_some(p)
+    let ratio = d1 / d2;
+    let [la, lb, lc] = levels;
+    let (x, y) = (lc / lb, lb / la);
+    if !(x > 1.0 && y > 1.0 && ratio.is_finite()) {
+        return None;
+    }
+    if (x - y).abs() <= 1e-12 * x {
+        let p = ratio.ln() / x.ln();
+        return (p.is_finite() && p > 0.0).then_some(p);
+    }
+    let ln_g = |p: f64| p * x.ln() + (y.powf(p) - 1.0).ln() - (x.powf(p) - 1.0).ln();
+    let target = ratio.ln();
+    let (mut lo, mut hi) = (1e-9, 30.0);
+    if !(ln_g(lo) < target && ln_g(hi) > target) {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if ln_g(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
 }
 
 impl Ladder {
@@ -134,7 +165,12 @@ impl Ladder {
                     self.rungs[k - 1].quantity,
                     r.quantity,
                 );
-                observed_order(a, b, c, r.level / self.rungs[k - 1].level)
+                observed_order(
+                    a,
+                    b,
+                    c,
+                    [self.rungs[k - 2].level, self.rungs[k - 1].level, r.level],
+                )
             } else {
                 None
             };
@@ -156,15 +192,22 @@ impl Ladder {
 mod order_tests {
     use super::observed_order;
 
-    /// Q = 1 + h^2 on h = 1, 1/2, 1/4 has order exactly 2; a ladder whose differences
-    /// change sign has none.
+    /// Q = 1 + h^2 on h = 1, 1/2, 1/4 has order exactly 2; on the uneven levels 24, 32, 40
+    /// (ratios 4/3 and 5/4) Q = 3 + 7/ℓ is order 1 and Q = 3 + 7/ℓ^1.5 order 1.5 (the
+    /// constant-ratio formula with the last ratio gave 2.3 for the first: session 6's
+    /// field-pavement ladder); a ladder whose differences change sign has none.
     #[test]
     fn order_of_a_monotone_ladder_and_none_for_an_oscillating_one() {
         let q = |h: f64| 1.0 + h * h;
-        let p = observed_order(q(1.0), q(0.5), q(0.25), 2.0).unwrap();
+        let p = observed_order(q(1.0), q(0.5), q(0.25), [1.0, 2.0, 4.0]).unwrap();
         assert!((p - 2.0).abs() < 1e-12, "{p}");
-        assert!(observed_order(47.8, 44.4, 42.8, 2.0).is_some());
-        assert_eq!(observed_order(44.4, 42.8, 43.6, 2.0), None);
-        assert_eq!(observed_order(1.0, 1.0, 1.0, 2.0), None);
+        for order in [1.0, 1.5] {
+            let q = |l: f64| 3.0 + 7.0 / l.powf(order);
+            let p = observed_order(q(24.0), q(32.0), q(40.0), [24.0, 32.0, 40.0]).unwrap();
+            assert!((p - order).abs() < 1e-9, "{p} vs {order}");
+        }
+        assert!(observed_order(47.8, 44.4, 42.8, [1.0, 2.0, 4.0]).is_some());
+        assert_eq!(observed_order(44.4, 42.8, 43.6, [1.0, 2.0, 4.0]), None);
+        assert_eq!(observed_order(1.0, 1.0, 1.0, [1.0, 2.0, 4.0]), None);
     }
 }
