@@ -20,8 +20,11 @@ fn bench(c: &mut Criterion) {
         .material()
         .expect("the scene's inline rubber")
         .clone();
+    let surface = skid_solver::surface::generate(&scene.pavement.surface).expect("the lattice");
     c.bench_function("fe/sliding_2d_full_one_speed", |b| {
-        b.iter(|| skid_validation::fe_sliding::run(&scene, &material).expect("sliding run"))
+        b.iter(|| {
+            skid_validation::fe_sliding::run(&scene, &material, &surface).expect("sliding run")
+        })
     });
 }
 

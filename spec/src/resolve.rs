@@ -323,7 +323,11 @@ fn check_fe_profile_cell(
     if grid.width.is_some() || fe.dimension != 2 {
         return Ok(());
     }
-    let samples = (grid.length / grid.spacing).round();
+    // an invalid sample count is the surface's own error, reported when it is generated
+    let Ok((nx, _)) = grid.shape() else {
+        return Ok(());
+    };
+    let samples = nx as f64;
     if samples > 1000.0 {
         return Err(SpecError::invalid(
             "pavement.length",

@@ -8,13 +8,13 @@
 
 use rayon::prelude::*;
 use skid_solver::fe::contact::{Obstacle, ProfileCell};
-use skid_solver::fe::sliding::{friction, Friction};
+use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
     pressure_loaded, sliding_cell, sliding_cell_3d, sliding_cell_over,
 };
 use skid_solver::fe::{solve, FeNumerics, Law, Model};
 use skid_solver::material::Material;
-use skid_solver::surface::SurfaceParams;
+use skid_solver::surface::{Surface, SurfaceParams};
 use skid_solver::SolverError;
 use skid_spec::Scene;
 
@@ -69,52 +69,72 @@ pub fn unavailable(scene: &Scene) -> Option<String> {
     }
 }
 
-/// The rigid pavement of a sliding cell: the obstacle, the cell (pitch) length, the initial
-/// overlap that keeps the plate in contact from the first step, and the valley bottom for
-/// the seal (tops at height 0).
-struct CellPavement {
-    obstacle: Option<Obstacle>,
-    pitch: f64,
-    radius: Option<f64>,
-    pre_contact: f64,
-    bottom: f64,
+/// The rigid pavement of a sliding cell, its tops at height 0.
+enum CellPavement {
+    /// The hemisphere lattice: cap radius and pitch (m).
+    Lattice { radius: f64, pitch: f64 },
+    /// One period of a generated random profile (FFT synthesis: periodic with its length).
+    Profile(ProfileCell),
 }
 
-fn cell_pavement(scene: &Scene) -> Result<CellPavement, SolverError> {
-    if let SurfaceParams::Hemispheres(h) = &scene.pavement.surface {
-        let (radius, pitch) = h.radius_and_pitch()?;
-        // The lattice starts 1e-3 of the cap radius into the rubber.
-        return Ok(CellPavement {
-            obstacle: None,
-            pitch,
-            radius: Some(radius),
-            pre_contact: 1e-3 * radius,
-            bottom: -radius,
-        });
+impl CellPavement {
+    /// The cell's length (m): the lattice pitch or the profile's period.
+    fn pitch(&self) -> f64 {
+        match self {
+            CellPavement::Lattice { pitch, .. } => *pitch,
+            CellPavement::Profile(c) => c.period,
+        }
     }
-    // A generated random profile, periodic with its length (FFT synthesis): one period is
-    // the cell, shifted so that its highest summit is at 0.
-    let surface = skid_solver::surface::generate(&scene.pavement.surface)?;
-    let skid_solver::surface::Surface::Profile(p) = surface else {
-        unreachable!("checked by unavailable(): a 1-D profile")
-    };
-    let c = ProfileCell::new(&p);
-    Ok(CellPavement {
-        bottom: c.bottom,
-        obstacle: Some(c.obstacle),
-        pitch: c.period,
-        radius: None,
-        // skid's choice, as the lattice's 1e-3 R: a thousandth of the profile's rms
-        pre_contact: 1e-3 * c.rms,
-    })
+
+    /// The initial overlap that keeps the plate in contact from the first step: 1e-3 of the
+    /// cap radius, or (skid's choice, as the lattice's) a thousandth of the profile's rms.
+    fn pre_contact(&self) -> f64 {
+        match self {
+            CellPavement::Lattice { radius, .. } => 1e-3 * radius,
+            CellPavement::Profile(c) => 1e-3 * c.rms,
+        }
+    }
+
+    /// The lowest valley bottom (the seal's datum): −R, or the profile's minimum.
+    fn bottom(&self) -> f64 {
+        match self {
+            CellPavement::Lattice { radius, .. } => -radius,
+            CellPavement::Profile(c) => c.bottom,
+        }
+    }
+
+    /// Length scale of the waterline fillet: the cap radius, or the profile's depth.
+    fn seal_scale(&self) -> f64 {
+        match self {
+            CellPavement::Lattice { radius, .. } => *radius,
+            CellPavement::Profile(c) => -c.bottom,
+        }
+    }
+}
+
+/// The scene's cell pavement, from the surface the runner generated.
+fn cell_pavement(scene: &Scene, surface: &Surface) -> Result<CellPavement, SolverError> {
+    match (&scene.pavement.surface, surface) {
+        (SurfaceParams::Hemispheres(h), _) => {
+            let (radius, pitch) = h.radius_and_pitch()?;
+            Ok(CellPavement::Lattice { radius, pitch })
+        }
+        (_, Surface::Profile(p)) => Ok(CellPavement::Profile(ProfileCell::new(p))),
+        _ => unreachable!("checked by unavailable(): hemispheres or a 1-D profile"),
+    }
 }
 
 /// Run the sliding procedure at every scene speed (in parallel, results in speed order).
-pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, SolverError> {
+/// `surface` is the scene's pavement as the surface stage generated it.
+pub fn run(
+    scene: &Scene,
+    material: &Material,
+    surface: &Surface,
+) -> Result<Vec<SlidingPoint>, SolverError> {
     let f = &scene.numerics.fe;
     let tire = scene.tire.as_ref().expect("validated: fe needs a tire");
-    let pave = cell_pavement(scene)?;
-    let pitch = pave.pitch;
+    let pave = cell_pavement(scene, surface)?;
+    let pitch = pave.pitch();
     let law = Law::from_material(material, Some(scene.conditions.temperature))?;
     let pressure = tire.inflation;
     let slip = scene.conditions.slip;
@@ -125,10 +145,10 @@ pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, Solv
         .map(|&v| {
             let speed = v * slip;
             let slide = f.slide_pitches as f64;
-            let cell = match (&pave.obstacle, pave.radius) {
-                (Some(o), _) => sliding_cell_over(
+            let cell = match &pave {
+                CellPavement::Profile(c) => sliding_cell_over(
                     law.clone(),
-                    o.clone(),
+                    c.obstacle.clone(),
                     pitch,
                     f.block[2],
                     [f.elements_per_pitch, f.elements[2]],
@@ -137,7 +157,7 @@ pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, Solv
                     speed,
                     slide * pitch,
                 ),
-                (None, Some(radius)) => {
+                CellPavement::Lattice { radius, .. } => {
                     let build = if f.dimension == 3 {
                         sliding_cell_3d
                     } else {
@@ -146,7 +166,7 @@ pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, Solv
                     build(
                         law.clone(),
                         pitch,
-                        radius,
+                        *radius,
                         1,
                         f.block[2],
                         f.elements_per_pitch,
@@ -157,28 +177,24 @@ pub fn run(scene: &Scene, material: &Material) -> Result<Vec<SlidingPoint>, Solv
                         slide,
                     )
                 }
-                (None, None) => unreachable!("a lattice has a radius"),
             };
             // The pavement starts slightly into the rubber: contact holds the plate from the
             // first step.
-            let mut cell = pressure_loaded(cell, pressure, f.press_time, pave.pre_contact);
-            if let (Some(level), Some(c)) = (seal_level(scene, pave.bottom), cell.contact.as_mut())
+            let mut cell = pressure_loaded(cell, pressure, f.press_time, pave.pre_contact());
+            if let (Some(level), Some(c)) =
+                (seal_level(scene, pave.bottom()), cell.contact.as_mut())
             {
-                // the waterline fillet: 1 % of the cap radius, or of the profile's depth
-                let scale = pave.radius.unwrap_or(-pave.bottom);
                 c.obstacle = Obstacle::Sealed {
                     surface: Box::new(c.obstacle.clone()),
                     level,
-                    rounding: SEAL_ROUNDING * scale,
+                    rounding: SEAL_ROUNDING * pave.seal_scale(),
                 };
             }
             let contact = cell.contact.clone().expect("a sliding cell has contact");
             let n_contact = contact.nodes.len();
             let model = Model::new(cell)?;
-            let mut times: Vec<f64> = (1..=10).map(|i| f.press_time * i as f64 / 10.0).collect();
-            for i in 1..=f.slide_pitches * f.steps_per_pitch {
-                times.push(f.press_time + (i as f64 / f.steps_per_pitch as f64) * pitch / speed);
-            }
+            let times =
+                sliding_times(f.press_time, pitch, speed, f.slide_pitches, f.steps_per_pitch);
             let numerics = FeNumerics {
                 tolerance: f.tolerance,
                 ..FeNumerics::default()

@@ -270,7 +270,8 @@ pub fn run_point(scene: &Scene) -> Result<PointResult, RunError> {
             }
             Stage::Fe => {
                 let m = r.material.as_ref().expect("the material stage ran");
-                r.fe_sliding = Some(crate::fe_sliding::run(scene, m).map_err(&err)?);
+                let surface = r.surface.as_ref().expect("planned after surface");
+                r.fe_sliding = Some(crate::fe_sliding::run(scene, m, surface).map_err(&err)?);
             }
             Stage::Wet => {
                 let surface = r.surface.as_ref().expect("planned after surface");

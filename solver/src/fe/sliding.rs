@@ -12,6 +12,23 @@
 use super::contact::Contact;
 use super::newton::FeSolution;
 
+/// Output times of the sliding procedure (§2.2.4.4): the press ramp over `press_time` in 10
+/// equal steps, then `pitches` pitches (the cell's length `pitch`, m) slid at `speed` (m/s)
+/// in `steps_per_pitch` equal steps each. `pitches = 0` gives the press alone.
+pub fn sliding_times(
+    press_time: f64,
+    pitch: f64,
+    speed: f64,
+    pitches: usize,
+    steps_per_pitch: usize,
+) -> Vec<f64> {
+    let mut times: Vec<f64> = (1..=10).map(|i| press_time * i as f64 / 10.0).collect();
+    for i in 1..=pitches * steps_per_pitch {
+        times.push(press_time + (i as f64 / steps_per_pitch as f64) * pitch / speed);
+    }
+    times
+}
+
 /// Friction of the averaging window.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Friction {

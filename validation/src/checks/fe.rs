@@ -5,7 +5,7 @@
 #![allow(non_snake_case, clippy::needless_range_loop)]
 
 use skid_solver::fe::element::{evaluate, ElementState, Geometry};
-use skid_solver::fe::sliding::{friction, Friction};
+use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
     affine_patch, cantilever, hertz_cylinder, laws, periodic_shear, pressure_loaded, sheared_patch,
     sliding_cell, sliding_cell_over, stretched_block, unit_block,
@@ -566,10 +566,7 @@ fn slide_rubber(
     }
     let contact = p.contact.clone().ok_or("contact")?;
     let model = Model::new(p).map_err(|e| e.to_string())?;
-    let mut times: Vec<f64> = (1..=10).map(|i| t_press * i as f64 / 10.0).collect();
-    for i in 1..=slide * per {
-        times.push(t_press + (i as f64 / per as f64) * pitch / speed);
-    }
+    let times = sliding_times(t_press, pitch, speed, slide, per);
     let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
     let f = friction(&sol, &contact, 2, pitch).ok_or("no sliding window")?;
     Ok((
@@ -641,10 +638,7 @@ fn profile_run(visco: bool) -> Result<(Friction, f64), String> {
             );
             let contact = problem.contact.clone().ok_or("contact")?;
             let model = Model::new(problem).map_err(|e| e.to_string())?;
-            let mut times: Vec<f64> = (1..=10).map(|i| t_press * i as f64 / 10.0).collect();
-            for i in 1..=periods * per {
-                times.push(t_press + (i as f64 / per as f64) * cell.period / speed);
-            }
+            let times = sliding_times(t_press, cell.period, speed, periods, per);
             let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
             let f = friction(&sol, &contact, 2, cell.period).ok_or("no sliding window")?;
             let balance = sol.steps.last().ok_or("no steps")?.energy_balance_error();
@@ -697,7 +691,7 @@ fn pressure_plate() -> Result<f64, String> {
     let p = sliding_cell(law, pitch, 1e-3, 1, 2e-3, 20, 5, 1e-4, t_press, 16.7, 1.0);
     let p = pressure_loaded(p, pressure, t_press, 1e-6);
     let model = Model::new(p).map_err(|e| e.to_string())?;
-    let times: Vec<f64> = (1..=10).map(|i| t_press * i as f64 / 10.0).collect();
+    let times = sliding_times(t_press, pitch, 16.7, 0, 1);
     let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
     let last = sol.steps.last().ok_or("no steps")?;
     Ok(rel(last.contact_force[1], pressure * pitch))
