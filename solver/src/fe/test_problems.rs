@@ -606,3 +606,113 @@ pub fn pressure_loaded(
     }
     p
 }
+
+/// A rigid sinusoid $z = a(\cos kx - 1)$, $k = 2\pi/\lambda$, in full frictionless contact
+/// with a rubber layer and slid along it: the FE cell whose friction has a closed form in
+/// linear viscoelasticity ([`wavy_halfspace_mu`]). One wavelength long (periodic across x)
+/// and `depth` high (`elements` = along x, through the height; graded ×4 towards the contact
+/// face); the top face a rigid plate under `pressure` (Pa) — [`pressure_loaded`] — ramped
+/// over `t_press`; the wave, sampled `samples` times per wavelength (periodic cubic spline,
+/// [`super::contact::Obstacle::periodic_profile`]), then slides `periods` wavelengths at
+/// `speed`. The crest starts `a/20` into the rubber so that contact exists from the first
+/// step; the contact tolerance is 1e-3 of that, 5e-5 a.
+#[allow(clippy::too_many_arguments)]
+pub fn wavy_contact(
+    law: Law,
+    wavelength: f64,
+    amplitude: f64,
+    depth: f64,
+    pressure: f64,
+    elements: [usize; 2],
+    samples: usize,
+    t_press: f64,
+    speed: f64,
+    periods: f64,
+) -> FeProblem {
+    let k = 2.0 * std::f64::consts::PI / wavelength;
+    let spacing = wavelength / samples as f64;
+    let heights: Vec<f64> = (0..samples)
+        .map(|i| amplitude * ((k * i as f64 * spacing).cos() - 1.0))
+        .collect();
+    let obstacle = super::contact::Obstacle::periodic_profile(spacing, &heights);
+    let cell = sliding_cell_over(
+        law,
+        obstacle,
+        wavelength,
+        depth,
+        elements,
+        0.0,
+        t_press,
+        speed,
+        periods * wavelength,
+    );
+    pressure_loaded(cell, pressure, t_press, 0.05 * amplitude)
+}
+
+/// Friction coefficient of a rigid sinusoid of amplitude `amplitude` (m) and wavenumber
+/// `wavenumber` (rad/m) sliding at `speed` (m/s) in full frictionless contact over a linear
+/// viscoelastic half-space (plane strain) under the mean pressure `pressure` (Pa):
+///
+/// $$\mu = \frac{k^2 a^2\,\operatorname{Im}E^*(kv)}{4\,p_0},\qquad
+///   E^*(\omega) = \frac{2G}{1-\nu} = \frac{4G(3K+G)}{3K+4G},\quad
+///   G(\omega) = \frac{E'(\omega) + iE''(\omega)}{2(1+\nu)}$$
+///
+/// with the material's Prony series and its (real) bulk modulus K. The surface displacement
+/// is the wave itself, $w = a\cos k(x - vt)$; an elastic half-space needs the normal stress
+/// $p = \tfrac12 E^* k a\cos k(x-vt)$ for it (Westergaard's wavy surface: H. M. Westergaard,
+/// J. Appl. Mech. 6, A49 (1939); Johnson 1985, *Contact Mechanics*, ch. 13:
+/// $p^* = \pi E^* a/\lambda$ flattens the wave), and by the
+/// correspondence principle the viscoelastic stress lags by the phase of $E^*(kv)$: the
+/// power $\langle p\,\partial_t w\rangle = \tfrac14 k a^2\omega\operatorname{Im}E^*$ per
+/// unit area, divided by v, is the friction stress. This is the single-wavelength,
+/// complete-contact case of Persson's theory (B. N. J. Persson, J. Chem. Phys. 115, 3840
+/// (2001): $\mu = \tfrac12\int q^3C(q)\,\ldots\,\operatorname{Im}E/((1-\nu^2)\sigma_0)$).
+/// Full contact needs $p_0 \ge \tfrac12|E^*(kv)|ka$.
+pub fn wavy_halfspace_mu(
+    material: &crate::material::Material,
+    wavenumber: f64,
+    amplitude: f64,
+    speed: f64,
+    pressure: f64,
+) -> f64 {
+    use rustfft::num_complex::Complex64;
+    let omega = wavenumber * speed;
+    let g = Complex64::new(material.prony.storage(omega), material.prony.loss(omega))
+        / (2.0 * (1.0 + material.poisson));
+    let k3 = 3.0 * material.bulk_modulus;
+    let e_star = 4.0 * g * (k3 + g) / (k3 + 4.0 * g);
+    (wavenumber * amplitude).powi(2) * e_star.im / (4.0 * pressure)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::material::{Material, MaterialInput, PronyTerm};
+
+    fn sls(poisson: f64, terms: Vec<PronyTerm>) -> Material {
+        Material::resolve(&MaterialInput {
+            e_inf: Some(3e6),
+            prony: terms,
+            poisson: Some(poisson),
+            ..Default::default()
+        })
+        .expect("valid material")
+    }
+
+    /// The closed form's limits: no Maxwell branch, no friction; nearly incompressible, the
+    /// friction stress is k²a²G''(kv) (E* → 4G); the SLS loss peak sits at kvτ = 1.
+    #[test]
+    fn wavy_halfspace_closed_form_limits() {
+        let (k, a, p0, tau) = (6283.0, 3e-6, 4e5, 1e-4);
+        let elastic = sls(0.4995, Vec::new());
+        assert_eq!(wavy_halfspace_mu(&elastic, k, a, 1.0, p0), 0.0);
+        let m = sls(0.499999, vec![PronyTerm { modulus: 9e6, tau }]);
+        let v = 1.0 / (k * tau);
+        let g_loss = m.prony.loss(k * v) / (2.0 * (1.0 + m.poisson));
+        let mu = wavy_halfspace_mu(&m, k, a, v, p0);
+        // K = E/(3(1−2ν)) ≈ 5e11 Pa: G/K ≈ 2e-6 relative
+        assert!((mu / ((k * a).powi(2) * g_loss / p0) - 1.0).abs() < 1e-5);
+        let at = |x: f64| wavy_halfspace_mu(&m, k, a, x / (k * tau), p0);
+        assert!(at(1.0) > at(0.9) && at(1.0) > at(1.1));
+    }
+}

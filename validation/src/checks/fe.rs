@@ -8,7 +8,7 @@ use skid_solver::fe::element::{evaluate, ElementState, Geometry};
 use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
     affine_patch, cantilever, hertz_cylinder, laws, periodic_shear, pressure_loaded, sheared_patch,
-    sliding_cell, sliding_cell_over, stretched_block, unit_block,
+    sliding_cell, sliding_cell_over, stretched_block, unit_block, wavy_contact, wavy_halfspace_mu,
 };
 use skid_solver::fe::{solve, Amplitude, FeNumerics, FeProblem, Kind, Law, Model, Volumetric};
 use skid_solver::material::{Material, MaterialInput, OgdenRoxburgh, PronyTerm};
@@ -682,6 +682,85 @@ fn sls_friction_peak() -> Result<f64, String> {
     Ok(vertex.abs())
 }
 
+/// (kvτ, the FE friction, the closed-form μ) of one [`wavy_runs`] speed.
+type WavyRun = (f64, Friction, f64);
+
+/// The wavy half-space against its closed form (issue #7: "compare the curve" with
+/// Persson's closed form for a linear viscoelastic half-space): a rigid sinusoid
+/// (λ = 1 mm, ka = 0.02) in full contact with a 1.5 λ deep layer of a standard linear solid
+/// (E∞ = 3 MPa, E₁ = 9 MPa, τ = 0.1 ms, ν = 0.4995) under 400 kPa (2.5× the pressure that
+/// flattens the wave at the glassy modulus), slid at kvτ = 0.3, 1 and 3 — both sides of the
+/// loss peak at kvτ = 1. Per speed: (kvτ, friction of the last wavelength,
+/// [`wavy_halfspace_mu`]). Each run slides until its window starts at least 10τ after the
+/// sliding began (e⁻¹⁰ of the start-up transient). 32 × 12 elements, 64 spline samples and
+/// 64 steps per wavelength. Errors if the contact is not complete in the window (the closed
+/// form's assumption).
+fn wavy_runs() -> Result<&'static [WavyRun], String> {
+    use std::sync::OnceLock;
+    static RUNS: OnceLock<Result<Vec<WavyRun>, String>> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let tau = 1e-4;
+        let m = Material::resolve(&MaterialInput {
+            e_inf: Some(3e6),
+            prony: vec![PronyTerm { modulus: 9e6, tau }],
+            poisson: Some(0.4995),
+            ..Default::default()
+        })
+        .map_err(|e| e.to_string())?;
+        let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+        let (lambda, ka, pressure, per) = (1e-3, 0.02, 4e5, 64usize);
+        let k = 2.0 * std::f64::consts::PI / lambda;
+        let t_press = 10.0 * tau;
+        let mut out = Vec::new();
+        for x in [0.3, 1.0, 3.0] {
+            let speed = x / (k * tau);
+            let lead = (10.0 * x / (2.0 * std::f64::consts::PI)).ceil() as usize;
+            let problem = wavy_contact(
+                law.clone(),
+                lambda,
+                ka / k,
+                1.5 * lambda,
+                pressure,
+                [32, 12],
+                64,
+                t_press,
+                speed,
+                (lead + 1) as f64,
+            );
+            let contact = problem.contact.clone().ok_or("contact")?;
+            let model = Model::new(problem).map_err(|e| e.to_string())?;
+            let times = sliding_times(t_press, lambda, speed, lead + 1, per);
+            let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
+            let touching = sol
+                .steps
+                .iter()
+                .rev()
+                .take(per)
+                .map(|s| s.contact_nodes)
+                .min();
+            if touching != Some(contact.nodes.len()) {
+                return Err(format!(
+                    "contact not complete at kvτ = {x}: {touching:?} of {} nodes",
+                    contact.nodes.len()
+                ));
+            }
+            let f = friction(&sol, &contact, 2, lambda).ok_or("no sliding window")?;
+            out.push((x, f, wavy_halfspace_mu(&m, k, ka / k, speed, pressure)));
+        }
+        Ok(out)
+    })
+    .as_deref()
+    .map_err(Clone::clone)
+}
+
+/// Largest relative error of μ_F (`energy` false) or μ_E over [`wavy_runs`]' speeds.
+fn wavy_curve(energy: bool) -> Result<f64, String> {
+    Ok(wavy_runs()?
+        .iter()
+        .map(|(_, f, exact)| rel(if energy { f.mu_energy } else { f.mu_force }, *exact))
+        .fold(0.0, f64::max))
+}
+
 /// Pressure-controlled pressing (§2.2.4.4): the sliding cell's top face as a rigid plate
 /// (vertical dofs tied, loaded by 165 kPa × plan area, the LWST's 24 psi) on the cylinder
 /// lattice; after the ramp the contact force must carry exactly the plate load.
@@ -729,6 +808,8 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.drive_work_balance", source: "work of the drive ∫F_T ds = ΔE_diss + ΔE_stored over the last pitch", tolerance: 1e-2, justification: "drive work, trapezoidal in the sliding distance: 0.78 % at 20 steps/pitch, 0.59 % at 40, 0.25 % at 80; short of the issue's 1e-4", measure: || sliding_run(true).map(|r| rel(r.0.drive_work, r.0.dissipated + r.0.stored_change)) },
         Check { id: "fe.sliding.rubber_energy_balance", source: "W_ext (reactions + contact work on the rubber) = stored + dissipated, whole run", tolerance: 1e-3, justification: "trapezoidal work in time: O(Δt²), 1.3e-4 measured", measure: || sliding_run(true).map(|r| r.1) },
         Check { id: "fe.sliding.sls_peak_speed", source: "issue #7 (Hunter 1961; Persson): sliding over R = 1 mm cylinders with one Maxwell branch (τ = 0.1 ms): μ_F(v) peaks where v·τ is comparable to the contact half-width a; error |log₁₀(v_peak τ/a)|", tolerance: 1.0, justification: "'comparable' as within a decade: the half-space closed form does not cover this lattice and 2 mm layer; the SLS loss tangent peaks at ωτ = √(E∞/E₀) = 0.5 and a contact of half-width a excites ω ≈ πv/(2a), which puts the peak near vτ/a = 1/π (−0.50 decades) — measured −0.49", measure: sls_friction_peak },
+        Check { id: "fe.sliding.wavy_halfspace_force", source: "issue #7 (Persson 2001, J. Chem. Phys. 115, 3840, complete contact; Westergaard 1939 wavy surface, Johnson 1985 ch. 13): a rigid sinusoid (ka = 0.02) slid in full contact over a standard linear solid layer at kvτ = 0.3, 1, 3; μ_F against μ = k²a² Im E*(kv)/(4p₀); largest relative error", tolerance: 2e-3, justification: "O(Δt²) of the Prony recurrence: 2.8e-3 at 32 steps per wavelength, 3.9e-4 at 64 (the check's); the 1.5λ depth and the (ka)² finite-strain term ≈ 1e-4 each (1.0λ deep: error 4.5e-3; ka = 0.04 moves it by 6e-4, so ≈ 1.5e-4 at 0.02)", measure: || wavy_curve(false) },
+        Check { id: "fe.sliding.wavy_halfspace_energy", source: "the same runs: μ_E = ΔE_diss/(l_s F_N) against the closed form; largest relative error", tolerance: 5e-3, justification: "O(Δt²): 9.2e-3 at 32 steps per wavelength, 2.0e-3 at 64 (the check's; 1.9e-3 with a 64-element mesh, so the time step, not the mesh, sets it)", measure: || wavy_curve(true) },
         Check { id: "fe.sliding.rubber_energy_balance_fine", source: "issue #7: work of the drive on the rubber = dissipated + change in stored energy to 1e-4 over a sliding run (W_ext vs stored + dissipated, whole run), the cell of fe.sliding.rubber_energy_balance at 80 steps per pitch (the full level's default)", tolerance: 1e-4, justification: "the issue's bound; trapezoidal work in time: 1.3e-4 at 20 steps per pitch, 1.7e-5 at 80 (order ≈ 1.5: contact nodes switching between steps cost part of the second order)", measure: || slide(true, None, 80).map(|r| r.1) },
         Check { id: "fe.sliding.random_profile_elastic_limit", source: "§2.2.5 on a random pavement (§2.2.3): without viscoelasticity, steady sliding over one period of a periodic random profile (Gaussian, 0.2 mm rms, ℓ = 1 mm, periodic cubic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-4, justification: "a time-discretisation residue: 6.4e-5 measured at 320 steps per period, 1.6e-6 at 640 (μ_E is 0 exactly: no branches); a seam at the period's wrap or a spline kink would leave a net force that does not fall with the step", measure: || profile_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
         Check { id: "fe.sliding.random_profile_energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T/F_N over the last period of the random-profile cell (fe-random-2d's pavement, synthetic rubber, 24 psi, 30 mph)", tolerance: 0.02, justification: "the issue's bound; at 8 steps per element crossing they differ by the O(Δs²) force average and the window's stored-energy change (1.7 % measured; 1.4 % at 16 steps per element, 5.8 % at 2)", measure: || profile_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
