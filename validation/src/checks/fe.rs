@@ -682,41 +682,46 @@ fn sls_friction_peak() -> Result<f64, String> {
     Ok(vertex.abs())
 }
 
-/// (kvτ, the FE friction, the closed-form μ) of one [`wavy_runs`] speed.
-type WavyRun = (f64, Friction, f64);
+/// The FE friction of one [`wavy_run`] and its closed-form μ.
+type WavyRun = (Friction, f64);
+
+/// The [`wavy_run`] configurations, (kvτ, steps per wavelength): the curve at 64 steps, and
+/// kvτ = 0.3 at 32 and 128 for the drive-work ladder.
+const WAVY: [(f64, usize); 5] = [(0.3, 64), (1.0, 64), (3.0, 64), (0.3, 32), (0.3, 128)];
 
 /// The wavy half-space against its closed form (issue #7: "compare the curve" with
 /// Persson's closed form for a linear viscoelastic half-space): a rigid sinusoid
 /// (λ = 1 mm, ka = 0.02) in full contact with a 1.5 λ deep layer of a standard linear solid
 /// (E∞ = 3 MPa, E₁ = 9 MPa, τ = 0.1 ms, ν = 0.4995) under 400 kPa (2.5× the pressure that
-/// flattens the wave at the glassy modulus), slid at kvτ = 0.3, 1 and 3 — both sides of the
-/// loss peak at kvτ = 1. Per speed: (kvτ, friction of the last wavelength,
-/// [`wavy_halfspace_mu`]). Each run slides until its window starts at least 10τ after the
-/// sliding began (e⁻¹⁰ of the start-up transient). 32 × 12 elements, 64 spline samples and
-/// 64 steps per wavelength. Errors if the contact is not complete in the window (the closed
-/// form's assumption).
-fn wavy_runs() -> Result<&'static [WavyRun], String> {
+/// flattens the wave at the glassy modulus), slid at the speed and step of `WAVY[i]`
+/// (kvτ = 0.3, 1, 3 are both sides of the loss peak at kvτ = 1): the friction of the last
+/// wavelength and [`wavy_halfspace_mu`]. Each run slides until its window starts at least
+/// 10τ after the sliding began (e⁻¹⁰ of the start-up transient); 32 × 12 elements, 64
+/// spline samples. Errors if the contact is not complete in the window (the closed form's
+/// assumption). Each configuration runs once per process.
+fn wavy_run(i: usize) -> Result<&'static WavyRun, String> {
     use std::sync::OnceLock;
-    static RUNS: OnceLock<Result<Vec<WavyRun>, String>> = OnceLock::new();
-    RUNS.get_or_init(|| {
-        let tau = 1e-4;
-        let m = Material::resolve(&MaterialInput {
-            e_inf: Some(3e6),
-            prony: vec![PronyTerm { modulus: 9e6, tau }],
-            poisson: Some(0.4995),
-            ..Default::default()
-        })
-        .map_err(|e| e.to_string())?;
-        let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
-        let (lambda, ka, pressure, per) = (1e-3, 0.02, 4e5, 64usize);
-        let k = 2.0 * std::f64::consts::PI / lambda;
-        let t_press = 10.0 * tau;
-        let mut out = Vec::new();
-        for x in [0.3, 1.0, 3.0] {
+    static RUNS: [OnceLock<Result<WavyRun, String>>; WAVY.len()] =
+        [const { OnceLock::new() }; WAVY.len()];
+    RUNS[i]
+        .get_or_init(|| {
+            let (x, per) = WAVY[i];
+            let tau = 1e-4;
+            let m = Material::resolve(&MaterialInput {
+                e_inf: Some(3e6),
+                prony: vec![PronyTerm { modulus: 9e6, tau }],
+                poisson: Some(0.4995),
+                ..Default::default()
+            })
+            .map_err(|e| e.to_string())?;
+            let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+            let (lambda, ka, pressure) = (1e-3, 0.02, 4e5);
+            let k = 2.0 * std::f64::consts::PI / lambda;
+            let t_press = 10.0 * tau;
             let speed = x / (k * tau);
             let lead = (10.0 * x / (2.0 * std::f64::consts::PI)).ceil() as usize;
             let problem = wavy_contact(
-                law.clone(),
+                law,
                 lambda,
                 ka / k,
                 1.5 * lambda,
@@ -745,20 +750,42 @@ fn wavy_runs() -> Result<&'static [WavyRun], String> {
                 ));
             }
             let f = friction(&sol, &contact, 2, lambda).ok_or("no sliding window")?;
-            out.push((x, f, wavy_halfspace_mu(&m, k, ka / k, speed, pressure)));
-        }
-        Ok(out)
-    })
-    .as_deref()
-    .map_err(Clone::clone)
+            Ok((f, wavy_halfspace_mu(&m, k, ka / k, speed, pressure)))
+        })
+        .as_ref()
+        .map_err(Clone::clone)
 }
 
-/// Largest relative error of μ_F (`energy` false) or μ_E over [`wavy_runs`]' speeds.
+/// Largest relative error of μ_F (`energy` false) or μ_E over the curve's three speeds.
 fn wavy_curve(energy: bool) -> Result<f64, String> {
-    Ok(wavy_runs()?
-        .iter()
-        .map(|(_, f, exact)| rel(if energy { f.mu_energy } else { f.mu_force }, *exact))
-        .fold(0.0, f64::max))
+    let mut worst: f64 = 0.0;
+    for i in 0..3 {
+        let (f, exact) = wavy_run(i)?;
+        worst = worst.max(rel(if energy { f.mu_energy } else { f.mu_force }, *exact));
+    }
+    Ok(worst)
+}
+
+/// Drive-work balance of the wavy cell (issue #7: "work of the drive = dissipated + change
+/// in stored energy"): e(N) = |∫F_T ds / (ΔE_diss + ΔE_stored) − 1| over the window at
+/// kvτ = 0.3 and N = 32, 64, 128 steps per wavelength; returns |p − 2| for the observed
+/// order p = log₂ of the mean ratio of successive errors. The drive work is the trapezoidal
+/// integral of the contact force's horizontal component; the frictionless force is normal
+/// to the moving surface, and its work on the tangential relative motion vanishes only as
+/// Δs → 0 — second order while the contact set is fixed (full contact here), first order on
+/// the lattice, where nodes enter and leave contact (`fe.sliding.drive_work_balance`).
+fn wavy_drive_work_order() -> Result<f64, String> {
+    let mut e = Vec::new();
+    for i in [3, 0, 4] {
+        let (f, _) = wavy_run(i)?;
+        e.push(rel(f.drive_work, f.dissipated + f.stored_change));
+    }
+    if e.iter().any(|v| !(*v > 0.0)) {
+        return Err(format!(
+            "a zero drive-work error cannot give an order: {e:?}"
+        ));
+    }
+    Ok((0.5 * (e[0] / e[2]).log2() - 2.0).abs())
 }
 
 /// Pressure-controlled pressing (§2.2.4.4): the sliding cell's top face as a rigid plate
@@ -810,6 +837,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.sls_peak_speed", source: "issue #7 (Hunter 1961; Persson): sliding over R = 1 mm cylinders with one Maxwell branch (τ = 0.1 ms): μ_F(v) peaks where v·τ is comparable to the contact half-width a; error |log₁₀(v_peak τ/a)|", tolerance: 1.0, justification: "'comparable' as within a decade: the half-space closed form does not cover this lattice and 2 mm layer; the SLS loss tangent peaks at ωτ = √(E∞/E₀) = 0.5 and a contact of half-width a excites ω ≈ πv/(2a), which puts the peak near vτ/a = 1/π (−0.50 decades) — measured −0.49", measure: sls_friction_peak },
         Check { id: "fe.sliding.wavy_halfspace_force", source: "issue #7 (Persson 2001, J. Chem. Phys. 115, 3840, complete contact; Westergaard 1939 wavy surface, Johnson 1985 ch. 13): a rigid sinusoid (ka = 0.02) slid in full contact over a standard linear solid layer at kvτ = 0.3, 1, 3; μ_F against μ = k²a² Im E*(kv)/(4p₀); largest relative error", tolerance: 2e-3, justification: "O(Δt²) of the Prony recurrence: 2.8e-3 at 32 steps per wavelength, 3.9e-4 at 64 (the check's); the 1.5λ depth and the (ka)² finite-strain term ≈ 1e-4 each (1.0λ deep: error 4.5e-3; ka = 0.04 moves it by 6e-4, so ≈ 1.5e-4 at 0.02)", measure: || wavy_curve(false) },
         Check { id: "fe.sliding.wavy_halfspace_energy", source: "the same runs: μ_E = ΔE_diss/(l_s F_N) against the closed form; largest relative error", tolerance: 5e-3, justification: "O(Δt²): 9.2e-3 at 32 steps per wavelength, 2.0e-3 at 64 (the check's; 1.9e-3 with a 64-element mesh, so the time step, not the mesh, sets it)", measure: || wavy_curve(true) },
+        Check { id: "fe.sliding.wavy_drive_work_order", source: "issue #7: work of the drive ∫F_T ds = ΔE_diss + ΔE_stored over a sliding window — the wavy cell in full contact at kvτ = 0.3; |observed order − 2| over 32/64/128 steps per wavelength", tolerance: 0.2, justification: "the trapezoidal drive work is second order while the contact set is fixed: errors 6.5e-3, 1.6e-3, 4.0e-4 (order 2.00); 0.2 is `skid converge`'s flag for an order off its nominal; the issue's 1e-4 follows at 256 steps", measure: wavy_drive_work_order },
         Check { id: "fe.sliding.rubber_energy_balance_fine", source: "issue #7: work of the drive on the rubber = dissipated + change in stored energy to 1e-4 over a sliding run (W_ext vs stored + dissipated, whole run), the cell of fe.sliding.rubber_energy_balance at 80 steps per pitch (the full level's default)", tolerance: 1e-4, justification: "the issue's bound; trapezoidal work in time: 1.3e-4 at 20 steps per pitch, 1.7e-5 at 80 (order ≈ 1.5: contact nodes switching between steps cost part of the second order)", measure: || slide(true, None, 80).map(|r| r.1) },
         Check { id: "fe.sliding.random_profile_elastic_limit", source: "§2.2.5 on a random pavement (§2.2.3): without viscoelasticity, steady sliding over one period of a periodic random profile (Gaussian, 0.2 mm rms, ℓ = 1 mm, periodic cubic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-4, justification: "a time-discretisation residue: 6.4e-5 measured at 320 steps per period, 1.6e-6 at 640 (μ_E is 0 exactly: no branches); a seam at the period's wrap or a spline kink would leave a net force that does not fall with the step", measure: || profile_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
         Check { id: "fe.sliding.random_profile_energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T/F_N over the last period of the random-profile cell (fe-random-2d's pavement, synthetic rubber, 24 psi, 30 mph)", tolerance: 0.02, justification: "the issue's bound; at 8 steps per element crossing they differ by the O(Δs²) force average and the window's stored-energy change (1.7 % measured; 1.4 % at 16 steps per element, 5.8 % at 2)", measure: || profile_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
