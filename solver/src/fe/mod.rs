@@ -27,6 +27,6 @@ pub use constitutive::{Branch, Law};
 pub use element::Volumetric;
 pub use error::FeError;
 pub use mesh::{BlockParams, Face, Layer, Mesh};
-pub use model::{Amplitude, Dirichlet, FeProblem, Model, NodalLoad, Tie};
+pub use model::{Amplitude, Dirichlet, FeProblem, Model, NodalLoad, PressureLoad, Tie};
 pub use newton::{solve, Factorization, FeNumerics, FeSolution, LinearSolver, StepRecord};
 pub use shape::Kind;

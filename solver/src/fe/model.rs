@@ -89,6 +89,22 @@ pub struct FeProblem {
     /// Single-dof ties: the dof `dof` of `node` follows the same dof of `master` (a rigid
     /// plate: every top node's vertical dof tied to one, loaded through it).
     pub ties: Vec<Tie>,
+    /// Follower pressures on boundary edge chains (2-D; an inflation pressure).
+    pub pressure: Vec<PressureLoad>,
+}
+
+/// A follower pressure `pressure` (Pa) times the problem's amplitude on a chain of boundary
+/// edges of a plane-strain mesh. Each edge (a, b) pushes both of its nodes by
+/// $\tfrac12 p\,t\,R(x_b - x_a)$ with $R(d_x, d_y) = (d_y, -d_x)$, t the thickness: the
+/// pressure acts on the current edge, on the right of the direction a → b. It is the
+/// gradient of the potential $-p\,t\,A$ (A the area the chain sweeps), so its stiffness
+/// $-\partial f/\partial x$ is symmetric once assembled over a closed chain, or over an
+/// open chain whose two end nodes have at most one free dof each (the blocks
+/// $\pm\tfrac12 p t R$ of the interior nodes cancel; [`Model::new`] checks the ends).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PressureLoad {
+    pub edges: Vec<[usize; 2]>,
+    pub pressure: f64,
 }
 
 /// `u[node].dof = u[master].dof`.
@@ -130,6 +146,8 @@ pub struct Assembly {
     pub contact: Vec<(f64, f64)>,
     /// Contact force on the rubber at every dof (N).
     pub contact_force: Vec<f64>,
+    /// Follower-pressure force at every dof (N; empty without pressure loads).
+    pub pressure_force: Vec<f64>,
 }
 
 impl Assembly {
@@ -166,6 +184,9 @@ pub struct Model {
     /// Per contact node: the (i, k) dof pairs of its block kept in the lower triangle,
     /// appended to the pattern after the elements' entries.
     contact_kept: Vec<Vec<(usize, usize)>>,
+    /// Per pressure edge (loads in order): the local (row, column) pairs of its 4 × 4 block
+    /// kept in the lower triangle, appended after the contact entries.
+    pressure_kept: Vec<Vec<(usize, usize)>>,
     pub symbolic: SymbolicSparseColMat<usize>,
     /// Per assembled tangent entry (in assembly order): its slot in the CSC value array of
     /// `symbolic` (duplicates share a slot and are summed), so that each iteration scatters
@@ -348,6 +369,56 @@ impl Model {
                 contact_kept.push(k);
             }
         }
+        let mut pressure_kept = Vec::new();
+        for load in &problem.pressure {
+            if dim != 2 {
+                return Err(FeError::InvalidBoundary {
+                    reason: "pressure loads are implemented for plane-strain meshes only".into(),
+                });
+            }
+            let mut net = vec![0i64; nn];
+            for &[a, b] in &load.edges {
+                if a >= nn || b >= nn || a == b {
+                    return Err(FeError::InvalidBoundary {
+                        reason: format!("pressure edge ({a}, {b}) is not two mesh nodes"),
+                    });
+                }
+                net[a] += 1;
+                net[b] -= 1;
+                let eq = |l: usize| match dofs[[a, b][l / 2] * dim + l % 2] {
+                    DofKind::Free(e) => Some(e),
+                    DofKind::Prescribed(_) => None,
+                };
+                let mut k = Vec::new();
+                for r in 0..4 {
+                    for c in 0..4 {
+                        if let (Some(er), Some(ec)) = (eq(r), eq(c)) {
+                            if er >= ec {
+                                k.push((r, c));
+                                pairs.push(Pair { row: er, col: ec });
+                            }
+                        }
+                    }
+                }
+                pressure_kept.push(k);
+            }
+            // an end node keeps the block ±½ptR, antisymmetric in its (x, y) dofs
+            for (node, _) in net.iter().enumerate().filter(|(_, c)| **c != 0) {
+                if let (DofKind::Free(ex), DofKind::Free(ey)) =
+                    (dofs[node * dim], dofs[node * dim + 1])
+                {
+                    if ex != ey {
+                        return Err(FeError::InvalidBoundary {
+                            reason: format!(
+                                "pressure chain end node {node} has two free dofs: its load \
+                                 stiffness would not be symmetric (close the chain or hold \
+                                 one of its dofs)"
+                            ),
+                        });
+                    }
+                }
+            }
+        }
         if equations == 0 {
             return Err(FeError::InvalidBoundary {
                 reason: "every dof is prescribed: nothing to solve".into(),
@@ -370,6 +441,7 @@ impl Model {
             .fold(0.0, f64::max);
         Ok(Model {
             contact_kept,
+            pressure_kept,
             element_size,
             dim,
             dofs,
@@ -441,7 +513,9 @@ impl Model {
         self.assemble_with(u, states, dt, tangent, du_p, f_ext, contact)
     }
 
-    /// [`Model::assemble`] with the contact state (multipliers and time).
+    /// [`Model::assemble`] with the contact state (multipliers and time). Pressure loads
+    /// take the amplitude at the contact state's time; without a contact state (plain
+    /// [`Model::assemble`] of a problem without contact), their full value.
     #[allow(clippy::too_many_arguments)]
     pub fn assemble_with(
         &self,
@@ -468,6 +542,7 @@ impl Model {
             element_dissipated: Vec::with_capacity(states.len()),
             contact: Vec::new(),
             contact_force: Vec::new(),
+            pressure_force: Vec::new(),
         };
         if tangent {
             a.values.reserve(self.kept.iter().map(|k| k.len()).sum());
@@ -564,6 +639,37 @@ impl Model {
                             0.0
                         }
                     }));
+                }
+            }
+        }
+        if !self.problem.pressure.is_empty() {
+            let amp = contact.map_or(1.0, |ci| self.problem.amplitude.at(ci.time));
+            a.pressure_force = vec![0.0; self.dofs.len()];
+            let mut kept = self.pressure_kept.iter();
+            for load in &self.problem.pressure {
+                let c = 0.5 * load.pressure * amp * mesh.thickness;
+                for &[na, nb] in &load.edges {
+                    let pos = |n: usize, i: usize| mesh.nodes[n][i] + u[n * dim + i];
+                    let (dx, dy) = (pos(nb, 0) - pos(na, 0), pos(nb, 1) - pos(na, 1));
+                    let f = [c * dy, -c * dx];
+                    for node in [na, nb] {
+                        for i in 0..2 {
+                            let g = node * dim + i;
+                            a.pressure_force[g] += f[i];
+                            if let DofKind::Free(eq) = self.dofs[g] {
+                                a.residual[eq] -= f[i];
+                            }
+                        }
+                    }
+                    let block = kept.next().expect("one kept list per pressure edge");
+                    if tangent {
+                        // K = −∂f/∂x: rows a and b alike, +cR in the a columns, −cR in b's
+                        let r = [[0.0, c], [-c, 0.0]];
+                        a.values.extend(block.iter().map(|&(row, col)| {
+                            let sign = if col < 2 { 1.0 } else { -1.0 };
+                            sign * r[row % 2][col % 2]
+                        }));
+                    }
                 }
             }
         }

@@ -390,6 +390,13 @@ pub fn solve_observed(
                         } else {
                             w_ext += 0.5 * (f_prev[g] + f_new[g]) * (u_new[g] - u[g]);
                         }
+                        if let (DofKind::Free(_), false) = (kind, a.pressure_force.is_empty()) {
+                            // Work of the follower pressure (trapezoidal, as the contact's).
+                            w_ext += 0.5
+                                * (last.pressure_force.get(g).copied().unwrap_or(0.0)
+                                    + a.pressure_force[g])
+                                * (u_new[g] - u[g]);
+                        }
                         if !a.contact_force.is_empty() {
                             // Work of the rigid surface's push on the rubber.
                             w_ext += 0.5
@@ -611,6 +618,7 @@ fn newton(
         let scale = norm(&a.internal)
             .max(norm(f_ext))
             .max(norm(&a.contact_force))
+            .max(norm(&a.pressure_force))
             .max(f64::MIN_POSITIVE);
         let rel = norm(&a.residual) / scale;
         history.push(rel);

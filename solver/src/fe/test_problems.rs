@@ -145,6 +145,7 @@ pub fn affine_patch(mesh: Mesh, law: Law, f_bar: [[f64; 3]; 3]) -> FeProblem {
         volumetric: Volumetric::MeanDilatation,
         contact: None,
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -193,6 +194,7 @@ pub fn stretched_block(
         volumetric: Volumetric::MeanDilatation,
         contact: None,
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -244,6 +246,7 @@ pub fn cantilever(nx: usize, ny: usize, law: Law, load: f64, volumetric: Volumet
         volumetric,
         contact: None,
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -282,6 +285,7 @@ pub fn periodic_shear(kind: Kind, n: usize, law: Law, gamma: f64) -> FeProblem {
         volumetric: Volumetric::MeanDilatation,
         contact: None,
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -337,6 +341,7 @@ pub fn block_compression_shear(
         volumetric: Volumetric::MeanDilatation,
         contact: None,
         ties: Vec::new(),
+        pressure: Vec::new(),
     })
 }
 
@@ -393,6 +398,7 @@ pub fn hertz_cylinder(
         volumetric: Volumetric::MeanDilatation,
         contact: Some(contact),
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -551,6 +557,7 @@ pub fn sliding_cell_over(
         volumetric: Volumetric::MeanDilatation,
         contact: Some(contact),
         ties: Vec::new(),
+        pressure: Vec::new(),
     }
 }
 
@@ -684,6 +691,127 @@ pub fn wavy_halfspace_mu(
     (wavenumber * amplitude).powi(2) * e_star.im / (4.0 * pressure)
 }
 
+/// A plane-strain ring sector (Q4, unit thickness): `elements` = (around, through) over the
+/// angles `angles` = [φ₀, φ₁] (rad, φ = 0 pointing down from the centre) between the radii
+/// `inner` and `outer` (m), centred at `centre`; element heights graded ×`grading` from the
+/// outer face, with `layers` counted from the outer face inwards as [`Mesh::block`]'s from
+/// its contact face. Node (i, j) of the lattice — i around from φ₀, j inwards from the outer
+/// face — is node i + (n_around + 1)·j, at x = c_x + r sin φ, y = c_y − r cos φ: the outer
+/// face is the mesh's contact face (y grows inwards at the bottom). A full ring (φ₁ − φ₀ =
+/// 2π) repeats its first column at the end: tie the two with [`Mesh::periodic_pairs`].
+pub fn ring_mesh(
+    inner: f64,
+    outer: f64,
+    angles: [f64; 2],
+    elements: [usize; 2],
+    grading: f64,
+    layers: Vec<super::mesh::Layer>,
+    centre: [f64; 2],
+) -> Result<Mesh, crate::SolverError> {
+    let valid = inner > 0.0 && outer > inner && angles[1] > angles[0]; // false on NaN
+    if !valid {
+        return Err(crate::SolverError::OutOfRange {
+            parameter: "fe.ring",
+            value: inner,
+            allowed: "0 < inner < outer radius and φ₀ < φ₁".into(),
+        });
+    }
+    let mut mesh = Mesh::block(&BlockParams {
+        kind: Kind::Quad4,
+        size: [angles[1] - angles[0], outer - inner, 0.0],
+        divisions: [elements[0], elements[1], 1],
+        grading,
+        layers,
+        thickness: 1.0,
+    })?;
+    for x in &mut mesh.nodes {
+        let (phi, r) = (angles[0] + x[0], outer - x[1]);
+        *x = [centre[0] + r * phi.sin(), centre[1] - r * phi.cos(), 0.0];
+    }
+    Ok(mesh)
+}
+
+/// Lamé's thick cylinder (plane strain) as an FE problem: a full ring, radii `inner` and
+/// `outer`, `elements` = (around, through), periodic where it closes, under the follower
+/// pressure `pressure` (Pa) on its inner face, ramped over unit time. Rigid motions are held
+/// by three symmetric constraints on the inner face (u_x = 0 at φ = 0 and φ = π, u_y = 0 at
+/// φ = π/2), which the axisymmetric solution satisfies. Returns the problem and the node
+/// lists of the inner and outer faces (masters only).
+pub fn lame_ring(
+    law: Law,
+    inner: f64,
+    outer: f64,
+    elements: [usize; 2],
+    pressure: f64,
+) -> Result<(FeProblem, Vec<usize>, Vec<usize>), crate::SolverError> {
+    use std::f64::consts::PI;
+    let [na, nt] = elements;
+    if na < 4 || !na.is_multiple_of(4) {
+        return Err(crate::SolverError::OutOfRange {
+            parameter: "fe.ring.elements",
+            value: na as f64,
+            allowed: "a multiple of 4 elements around (the constraints sit at quarter points)"
+                .into(),
+        });
+    }
+    let mesh = ring_mesh(
+        inner,
+        outer,
+        [-PI, PI],
+        elements,
+        1.0,
+        Vec::new(),
+        [0.0, 0.0],
+    )?;
+    let nx = na + 1;
+    let id = |i: usize, j: usize| i % na + nx * j;
+    let periodic = mesh.periodic_pairs(false);
+    let edges: Vec<[usize; 2]> = (0..na).map(|i| [id(i, nt), id(i + 1, nt)]).collect();
+    let dirichlet = [(0, 0), (na / 2, 0), (3 * na / 4, 1)]
+        .iter()
+        .map(|&(i, dof)| Dirichlet {
+            node: id(i, nt),
+            dof,
+            value: 0.0,
+            group: 0,
+        })
+        .collect();
+    let problem = FeProblem {
+        mesh,
+        laws: vec![law],
+        dirichlet,
+        loads: Vec::new(),
+        amplitude: Amplitude::Ramp { duration: 1.0 },
+        periodic,
+        volumetric: Volumetric::MeanDilatation,
+        contact: None,
+        ties: Vec::new(),
+        pressure: vec![super::model::PressureLoad { edges, pressure }],
+    };
+    Ok((
+        problem,
+        (0..na).map(|i| id(i, nt)).collect(),
+        (0..na).map(|i| id(i, 0)).collect(),
+    ))
+}
+
+/// Lamé's radial displacement of a thick cylinder in plane strain under internal pressure p
+/// (small strain; Timoshenko & Goodier 1951, *Theory of Elasticity*, ch. 4, the
+/// thick-walled cylinder):
+/// $$u_r(r) = \frac{(1+\nu)\,p\,a^2}{E\,(b^2-a^2)}\Big[(1-2\nu)\,r + \frac{b^2}{r}\Big].$$
+pub fn lame_radial_displacement(
+    youngs: f64,
+    poisson: f64,
+    inner: f64,
+    outer: f64,
+    pressure: f64,
+    r: f64,
+) -> f64 {
+    let (a, b) = (inner, outer);
+    (1.0 + poisson) * pressure * a * a / (youngs * (b * b - a * a))
+        * ((1.0 - 2.0 * poisson) * r + b * b / r)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -697,6 +825,75 @@ mod tests {
             ..Default::default()
         })
         .expect("valid material")
+    }
+
+    /// The follower pressure's load stiffness is its derivative: K·v from the assembled
+    /// lower triangle (symmetric) against central differences of the residual along v, on
+    /// a pressurised ring displaced off its equilibrium (p = 0.05 μ, so that the pressure
+    /// terms are a visible part of K). Central differences with h = 1e-7 of the 1e-3 m
+    /// displacements: O(h²) truncation and ε/h round-off, ≈ 1e-8 of |K·v|.
+    #[test]
+    fn pressure_load_tangent_matches_finite_differences() {
+        use crate::fe::model::{DofKind, Model};
+        let law = Law::hyperelastic(0.4e6, 0.1e6, 2.2e6);
+        let (problem, _, _) = lame_ring(law, 0.3, 0.35, [16, 2], 5e4).expect("ring");
+        let model = Model::new(problem).expect("model");
+        let states = model.initial_states();
+        let n = model.dofs.len();
+        let mut u: Vec<f64> = (0..n)
+            .map(|g| 1e-3 * ((g * 37 % 11) as f64 / 10.0 - 0.5))
+            .collect();
+        let prescribed = model.prescribed_at(1.0);
+        for (g, kind) in model.dofs.iter().enumerate() {
+            if let DofKind::Prescribed(_) = kind {
+                u[g] = prescribed[g];
+            }
+        }
+        for (s, m) in &model.problem.periodic {
+            for i in 0..2 {
+                u[2 * s + i] = u[2 * m + i];
+            }
+        }
+        let f = vec![0.0; n];
+        let a = model
+            .assemble(&u, &states, 0.1, true, None, &f)
+            .expect("assembly");
+        let mut csc = vec![0.0; model.symbolic.row_idx().len()];
+        crate::sparse::scatter(&model.slots, &a.values, &mut csc);
+        let v: Vec<f64> = (0..model.equations)
+            .map(|e| ((e * 13 % 7) as f64) - 3.0)
+            .collect();
+        let mut kv = vec![0.0; model.equations];
+        let (cp, rows) = (model.symbolic.col_ptr(), model.symbolic.row_idx());
+        for c in 0..model.equations {
+            for k in cp[c]..cp[c + 1] {
+                let r = rows[k];
+                kv[r] += csc[k] * v[c];
+                if r != c {
+                    kv[c] += csc[k] * v[r];
+                }
+            }
+        }
+        let h = 1e-7;
+        let shifted = |sign: f64| {
+            let mut w = u.clone();
+            for (g, kind) in model.dofs.iter().enumerate() {
+                if let DofKind::Free(e) = kind {
+                    w[g] += sign * h * v[*e];
+                }
+            }
+            model
+                .assemble(&w, &states, 0.1, false, None, &f)
+                .expect("assembly")
+                .residual
+        };
+        let (rp, rm) = (shifted(1.0), shifted(-1.0));
+        let scale = kv.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let worst = (0..model.equations)
+            .map(|e| ((rp[e] - rm[e]) / (2.0 * h) - kv[e]).abs() / scale)
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "load stiffness off by {worst:e} of |K·v|");
+        assert!(a.pressure_force.iter().any(|x| x.abs() > 0.0));
     }
 
     /// The closed form's limits: no Maxwell branch, no friction; nearly incompressible, the

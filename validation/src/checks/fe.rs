@@ -7,8 +7,9 @@
 use skid_solver::fe::element::{evaluate, ElementState, Geometry};
 use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
-    affine_patch, cantilever, hertz_cylinder, laws, periodic_shear, pressure_loaded, sheared_patch,
-    sliding_cell, sliding_cell_over, stretched_block, unit_block, wavy_contact, wavy_halfspace_mu,
+    affine_patch, cantilever, hertz_cylinder, lame_radial_displacement, lame_ring, laws,
+    periodic_shear, pressure_loaded, sheared_patch, sliding_cell, sliding_cell_over,
+    stretched_block, unit_block, wavy_contact, wavy_halfspace_mu,
 };
 use skid_solver::fe::{solve, Amplitude, FeNumerics, FeProblem, Kind, Law, Model, Volumetric};
 use skid_solver::material::{Material, MaterialInput, OgdenRoxburgh, PronyTerm};
@@ -788,6 +789,48 @@ fn wavy_drive_work_order() -> Result<f64, String> {
     Ok((0.5 * (e[0] / e[2]).log2() - 2.0).abs())
 }
 
+/// Lamé's thick cylinder under a follower inflation pressure (the load a tire footprint
+/// needs, issue #7): the [`lame_ring`] problem (a = 0.30 m, b = 0.35 m — a tire's belt
+/// radius and a thick tread, so the wall is thick, 128 × 8 Q4, μ = 1 MPa, ν = 0.3,
+/// p = 1e-5 μ) against [`lame_radial_displacement`]; returns (largest relative error of the
+/// mean radial displacement of the inner and outer faces, the run's energy balance error
+/// W_ext − stored over W_ext, W_ext including the pressure's work).
+fn lame() -> Result<(f64, f64), String> {
+    use std::sync::OnceLock;
+    static RUN: OnceLock<Result<(f64, f64), String>> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let (mu, nu, a, b): (f64, f64, f64, f64) = (1e6, 0.3, 0.3, 0.35);
+        let bulk = 2.0 * mu * (1.0 + nu) / (3.0 * (1.0 - 2.0 * nu));
+        let youngs = 9.0 * bulk * mu / (3.0 * bulk + mu);
+        let p = 1e-5 * mu;
+        let law = Law::hyperelastic(0.4 * mu, 0.1 * mu, bulk);
+        let (problem, inner, outer) =
+            lame_ring(law, a, b, [128, 8], p).map_err(|e| e.to_string())?;
+        let nodes = problem.mesh.nodes.clone();
+        let sol = run(problem, &[0.5, 1.0])?;
+        let radial = |face: &[usize]| {
+            face.iter()
+                .map(|&n| {
+                    let x = nodes[n];
+                    (sol.u[2 * n] * x[0] + sol.u[2 * n + 1] * x[1]) / x[0].hypot(x[1])
+                })
+                .sum::<f64>()
+                / face.len() as f64
+        };
+        let err = rel(
+            radial(&inner),
+            lame_radial_displacement(youngs, nu, a, b, p, a),
+        )
+        .max(rel(
+            radial(&outer),
+            lame_radial_displacement(youngs, nu, a, b, p, b),
+        ));
+        let balance = sol.steps.last().ok_or("no steps")?.energy_balance_error();
+        Ok((err, balance.abs()))
+    })
+    .clone()
+}
+
 /// Pressure-controlled pressing (§2.2.4.4): the sliding cell's top face as a rigid plate
 /// (vertical dofs tied, loaded by 165 kPa × plan area, the LWST's 24 psi) on the cylinder
 /// lattice; after the ramp the contact force must carry exactly the plate load.
@@ -825,6 +868,8 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.energy.relaxation", source: "W_ext = stored + dissipated, relaxation run", tolerance: 1e-6, justification: "small strain: the trapezoidal external and Gauss-point works differ by O(γ0·Δt²)", measure: || relaxation().map(|r| r.1) },
         Check { id: "fe.energy.harmonic", source: "W_ext = stored + dissipated, six harmonic cycles", tolerance: 1e-6, justification: "as relaxation: O(γ0·Δt²) mismatch", measure: || harmonic(400).map(|r| r.1) },
         Check { id: "fe.energy.mullins", source: "W_ext = ηW̄ + U + φ(η) along the Mullins path", tolerance: 1e-6, justification: "trapezoidal work, 1000 steps per segment: O(Δλ²)/12 ≈ 1e-7", measure: || mullins_path().map(|r| r.1) },
+        Check { id: "fe.pressure.lame_cylinder", source: "Lamé thick cylinder, plane strain, internal pressure (Timoshenko & Goodier 1951, Theory of Elasticity, ch. 4): u_r(a), u_r(b) under the follower pressure load, 128 × 8 Q4 ring, p = 1e-5 μ", tolerance: 5e-4, justification: "O(h²) of Q1 on the polygonal ring: 3.0e-3, 7.0e-4, 1.4e-4 at 32×2, 64×4, 128×8 (order 2.1–2.3); at 256×16 2.5e-6, the O(p/μ) finite-strain floor", measure: || lame().map(|r| r.0) },
+        Check { id: "fe.pressure.energy_balance", source: "W_ext (pressure work, trapezoidal) = stored energy, the Lamé ring", tolerance: 1e-5, justification: "the response is linear to O(p/μ) = 1e-5, where the trapezoid is exact: 2.1e-6 measured (without the pressure's work W_ext would be 0)", measure: || lame().map(|r| r.1) },
         Check { id: "fe.contact.hertz_half_width", source: "Hertz line contact a = √(4PR/(πE*)) (Johnson 1985, Contact Mechanics, ch. 4), rigid cylinder on a near-incompressible layer", tolerance: 0.02, justification: "a 9a-deep bonded layer stands in for the half-space (≈ 1 % finite-depth effect: −1.08 % at h = a/9, −0.86 % at a/17)", measure: || hertz_run(1.0).map(|r| rel(r.1, r.2)) },
         Check { id: "fe.contact.penetration_below_tolerance", source: "augmented Lagrangian (Uzawa) stops when max penetration ≤ tolerance (§2.2.4.3.1)", tolerance: 1.0, justification: "ratio max penetration / tolerance after the Uzawa loop", measure: || hertz_run(1.0).map(|r| r.3) },
         Check { id: "fe.contact.penalty_independent", source: "converged augmented-Lagrangian contact force does not depend on the penalty (ε vs 10ε)", tolerance: 1e-3, justification: "both runs stop at penetration ≤ 1e-8 m of a 8e-5 m indentation: force differs by ≲ 1e-4", measure: || { let a = hertz_run(1.0)?; let b = hertz_run(10.0)?; Ok(rel(a.0, b.0)) } },
