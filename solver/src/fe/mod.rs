@@ -6,7 +6,8 @@
 //! - [`constitutive`]: Mooney–Rivlin + Prony (Simo 1987) + Ogden–Roxburgh at a point;
 //! - [`element`]: total-Lagrangian elements with the mean-dilatation (Q1/P0) volumetric term;
 //! - [`model`]: dofs, Dirichlet and periodic constraints, sparse pattern, parallel assembly;
-//! - [`newton`]: Newton–Raphson with line search, step cut-back and energy bookkeeping.
+//! - [`newton`]: Newton–Raphson with line search, step cut-back and energy bookkeeping;
+//! - [`footprint`]: a plane-strain tire section inflated and loaded onto the ground.
 
 // Index loops mirror the index notation of the formulas they implement.
 #![allow(clippy::needless_range_loop)]
@@ -15,6 +16,7 @@ pub mod constitutive;
 pub mod contact;
 pub mod element;
 pub mod error;
+pub mod footprint;
 pub mod mesh;
 pub mod model;
 pub mod newton;

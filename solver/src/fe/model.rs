@@ -162,11 +162,13 @@ impl Assembly {
 }
 
 /// The contact state an assembly sees: the Uzawa multipliers (N, one per contact node)
-/// and the time that places the rigid surface.
+/// and the time that places the rigid surface; and the time of the external loads (that of
+/// `f_ext`), at whose amplitude follower pressures are applied (NaN: their full value).
 #[derive(Debug, Clone, Copy)]
 pub struct ContactInput<'a> {
     pub multipliers: &'a [f64],
     pub time: f64,
+    pub load_time: f64,
 }
 
 /// Model: problem plus the precomputed numbering, geometry and sparsity pattern.
@@ -506,6 +508,7 @@ impl Model {
                 Some(ContactInput {
                     multipliers: &zeros,
                     time: 0.0,
+                    load_time: f64::NAN,
                 })
             }
             None => None,
@@ -513,9 +516,9 @@ impl Model {
         self.assemble_with(u, states, dt, tangent, du_p, f_ext, contact)
     }
 
-    /// [`Model::assemble`] with the contact state (multipliers and time). Pressure loads
-    /// take the amplitude at the contact state's time; without a contact state (plain
-    /// [`Model::assemble`] of a problem without contact), their full value.
+    /// [`Model::assemble`] with the contact state (multipliers and times). Pressure loads
+    /// take the amplitude at its `load_time`; without a contact state, or with a NaN load
+    /// time (plain [`Model::assemble`]), their full value.
     #[allow(clippy::too_many_arguments)]
     pub fn assemble_with(
         &self,
@@ -643,7 +646,10 @@ impl Model {
             }
         }
         if !self.problem.pressure.is_empty() {
-            let amp = contact.map_or(1.0, |ci| self.problem.amplitude.at(ci.time));
+            let amp = match contact {
+                Some(ci) if !ci.load_time.is_nan() => self.problem.amplitude.at(ci.load_time),
+                _ => 1.0,
+            };
             a.pressure_force = vec![0.0; self.dofs.len()];
             let mut kept = self.pressure_kept.iter();
             for load in &self.problem.pressure {

@@ -361,6 +361,7 @@ pub fn solve_observed(
         Some(ContactInput {
             multipliers: &lambda,
             time: 0.0,
+            load_time: 0.0,
         }),
     )?;
     // The work integrals start at the undeformed, unloaded state, where equilibrium makes
@@ -503,7 +504,8 @@ fn step(
     let du_p: Vec<f64> = up_new.iter().zip(&up_old).map(|(a, b)| a - b).collect();
     let f_ext = model.loads_at(t + h);
     let mut lambda = lambda0.to_vec();
-    // Predictor: tangent at the old state, the step's time increment for the rates.
+    // Predictor: tangent at the old state, the step's time increment for the rates; the
+    // loads (nodal and follower pressures alike) at the step's end.
     let a0 = model.assemble_with(
         u0,
         states,
@@ -514,6 +516,7 @@ fn step(
         Some(ContactInput {
             multipliers: &lambda,
             time: t,
+            load_time: t + h,
         }),
     )?;
     let rhs: Vec<f64> = a0
@@ -612,6 +615,7 @@ fn newton(
     let ci = ContactInput {
         multipliers: lambda,
         time,
+        load_time: time,
     };
     let mut a = model.assemble_with(&u, states, h, true, None, f_ext, Some(ci))?;
     for it in 1..=numerics.max_iterations {

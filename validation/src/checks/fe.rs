@@ -831,6 +831,58 @@ fn lame() -> Result<(f64, f64), String> {
     .clone()
 }
 
+/// The tire footprint (issue #7, §2.2.1–2.2.4): a [`TireSection`] of radius 0.35 m with a
+/// 10 mm tread (μ = 1 MPa, K = 1000 μ) on a 2 mm belt (E = 1 GPa, ν = 0.3) — skid's
+/// stand-ins, not E524 data — over ±75°, 300 × (5 + 2) Q4, inflated to 24 psi and loaded
+/// to the LWST's 1085 lbf over 80 mm of width (60.3 kN/m), on a flat rigid ground in 20
+/// steps. Returns (|contact force / load − 1|, |p(centre)/p_i − 1|).
+fn footprint_run() -> Result<(f64, f64), String> {
+    use skid_solver::fe::footprint::{footprint, tire_section, TireSection};
+    use std::sync::OnceLock;
+    static RUN: OnceLock<Result<(f64, f64), String>> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let tread = Law::hyperelastic(0.4e6, 0.1e6, 1e9);
+        let (e_b, nu_b) = (1e9, 0.3);
+        let belt = Law::hyperelastic(
+            0.25 * e_b / (1.0 + nu_b),
+            0.0,
+            e_b / (3.0 * (1.0 - 2.0 * nu_b)),
+        );
+        let section = TireSection {
+            radius: 0.35,
+            tread: 0.01,
+            belt: 0.002,
+            half_angle: 75f64.to_radians(),
+            elements: [300, 5, 2],
+            inflation: 24.0 * 6894.757,
+            load: 1085.0 * 4.448222 / 0.08,
+            press_time: 1.0,
+        };
+        let (problem, surface) = tire_section(
+            tread,
+            belt,
+            &section,
+            skid_solver::fe::contact::Obstacle::Flat,
+            0.0,
+            1.0,
+        )
+        .map_err(|e| e.to_string())?;
+        let mesh = problem.mesh.clone();
+        let model = Model::new(problem).map_err(|e| e.to_string())?;
+        let sol = solve(&model, &FeNumerics::default(), &ramp_times(20, 1.0))
+            .map_err(|e| e.to_string())?;
+        let f = footprint(&sol, &mesh, &surface).ok_or("no contact")?;
+        let centre = (0..f.x.len())
+            .min_by(|&a, &b| f.x[a].abs().total_cmp(&f.x[b].abs()))
+            .ok_or("no contact")?;
+        Ok((
+            rel(f.load, section.load),
+            rel(f.pressure[centre], section.inflation),
+        ))
+    })
+    .clone()
+}
+
 /// Pressure-controlled pressing (§2.2.4.4): the sliding cell's top face as a rigid plate
 /// (vertical dofs tied, loaded by 165 kPa × plan area, the LWST's 24 psi) on the cylinder
 /// lattice; after the ramp the contact force must carry exactly the plate load.
@@ -870,6 +922,8 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.energy.mullins", source: "W_ext = ηW̄ + U + φ(η) along the Mullins path", tolerance: 1e-6, justification: "trapezoidal work, 1000 steps per segment: O(Δλ²)/12 ≈ 1e-7", measure: || mullins_path().map(|r| r.1) },
         Check { id: "fe.pressure.lame_cylinder", source: "Lamé thick cylinder, plane strain, internal pressure (Timoshenko & Goodier 1951, Theory of Elasticity, ch. 4): u_r(a), u_r(b) under the follower pressure load, 128 × 8 Q4 ring, p = 1e-5 μ", tolerance: 5e-4, justification: "O(h²) of Q1 on the polygonal ring: 3.0e-3, 7.0e-4, 1.4e-4 at 32×2, 64×4, 128×8 (order 2.1–2.3); at 256×16 2.5e-6, the O(p/μ) finite-strain floor", measure: || lame().map(|r| r.0) },
         Check { id: "fe.pressure.energy_balance", source: "W_ext (pressure work, trapezoidal) = stored energy, the Lamé ring", tolerance: 1e-5, justification: "the response is linear to O(p/μ) = 1e-5, where the trapezoid is exact: 2.1e-6 measured (without the pressure's work W_ext would be 0)", measure: || lame().map(|r| r.1) },
+        Check { id: "fe.footprint.load_balance", source: "§2.2.4.4 (inflated and loaded to the LWST's 1085 lbf; here both ramped together): the tire section's ground contact force equals the hub load — the inflation on the rim closes the tire", tolerance: 1e-8, justification: "statics of the hub, satisfied to the 1e-9 Newton tolerance", measure: || footprint_run().map(|r| r.0) },
+        Check { id: "fe.footprint.membrane_pressure", source: "membrane equilibrium (Clark 1971, NBS Monograph 122): where the tensioned belt lies flat on the ground the contact pressure is the inflation pressure; |p(centre)/p_i − 1| of the 24 psi footprint", tolerance: 1e-4, justification: "the belt's bending reaches the centre only through its decay length √(EI/T) ≈ 3.5 mm against a 360 mm footprint: 4.1e-6 measured (2.8e-6 on a mesh refined twice; 1.0e-3 with a 10× stiffer belt, whose bending does reach the centre)", measure: || footprint_run().map(|r| r.1) },
         Check { id: "fe.contact.hertz_half_width", source: "Hertz line contact a = √(4PR/(πE*)) (Johnson 1985, Contact Mechanics, ch. 4), rigid cylinder on a near-incompressible layer", tolerance: 0.02, justification: "a 9a-deep bonded layer stands in for the half-space (≈ 1 % finite-depth effect: −1.08 % at h = a/9, −0.86 % at a/17)", measure: || hertz_run(1.0).map(|r| rel(r.1, r.2)) },
         Check { id: "fe.contact.penetration_below_tolerance", source: "augmented Lagrangian (Uzawa) stops when max penetration ≤ tolerance (§2.2.4.3.1)", tolerance: 1.0, justification: "ratio max penetration / tolerance after the Uzawa loop", measure: || hertz_run(1.0).map(|r| r.3) },
         Check { id: "fe.contact.penalty_independent", source: "converged augmented-Lagrangian contact force does not depend on the penalty (ε vs 10ε)", tolerance: 1e-3, justification: "both runs stop at penetration ≤ 1e-8 m of a 8e-5 m indentation: force differs by ≲ 1e-4", measure: || { let a = hertz_run(1.0)?; let b = hertz_run(10.0)?; Ok(rel(a.0, b.0)) } },
