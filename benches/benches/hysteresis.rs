@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
                         &s100,
                         &m,
                         &p,
-                        PressureShape::Random {
+                        &PressureShape::Random {
                             realisations: 8,
                             seed: 1,
                         },

@@ -60,6 +60,12 @@ pub fn scene_value(set: &SceneSet) -> Value {
             tm = tm.put("patch_length", q(t.patch_length, D::Length));
         }
         tm = tm.opt("crown_radius", t.crown_radius.map(|x| q(x, D::Length)));
+        if sc.numerics.hysteresis.pressure == "fe" {
+            tm = tm
+                .put("tread_thickness", q(t.tread_thickness, D::Length))
+                .put("belt_thickness", q(t.belt_thickness, D::Length))
+                .put("belt_modulus", q(t.belt_modulus, D::Pressure));
+        }
         m = m.put(
             "tire",
             tm.put("tread_depth", q(t.tread_depth, D::Length))
@@ -209,6 +215,12 @@ pub fn scene_value(set: &SceneSet) -> Value {
                             sc.numerics.hysteresis.quadrature_tolerance,
                             D::Dimensionless,
                         ),
+                    )
+                    .opt(
+                        "footprint_elements",
+                        (sc.numerics.hysteresis.pressure == "fe").then(|| {
+                            Value::Number((sc.numerics.hysteresis.footprint_elements as u64).into())
+                        }),
                     )
                     .done(),
             )

@@ -58,6 +58,10 @@ pub struct Tire {
     /// Crown radius across the tread (m); `None` = flat across.
     pub crown_radius: Option<f64>,
     pub tread_depth: f64,
+    /// FE footprint section: tread and belt thickness (m), belt modulus (Pa).
+    pub tread_thickness: f64,
+    pub belt_thickness: f64,
+    pub belt_modulus: f64,
     pub rubber: crate::material::Rubber,
 }
 
@@ -444,10 +448,12 @@ fn resolve_fe_numerics(f: Option<&RawFeNumerics>, level: Level) -> Result<FeSett
 /// Settings of the analytical hysteresis model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HysteresisNumerics {
-    /// `random`, `parabolic` or `uniform`.
+    /// `random`, `parabolic`, `uniform` or `fe`.
     pub pressure: &'static str,
     pub realisations: usize,
     pub quadrature_tolerance: f64,
+    /// `fe`: elements around the tire sector.
+    pub footprint_elements: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -588,6 +594,9 @@ fn resolve_tire(t: &RawTire) -> Result<Tire, SpecError> {
         patch_length_derived: given.is_none(),
         crown_radius: qty(t.crown_radius.as_ref(), "tire.crown_radius")?,
         tread_depth: qty(t.tread_depth.as_ref(), "tire.tread_depth")?.unwrap_or(0.0),
+        tread_thickness: qty(t.tread_thickness.as_ref(), "tire.tread_thickness")?.expect("default"),
+        belt_thickness: qty(t.belt_thickness.as_ref(), "tire.belt_thickness")?.expect("default"),
+        belt_modulus: qty(t.belt_modulus.as_ref(), "tire.belt_modulus")?.expect("default"),
         rubber,
     })
 }
@@ -1000,6 +1009,7 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
     )? {
         "parabolic" => "parabolic",
         "uniform" => "uniform",
+        "fe" => "fe",
         _ => "random",
     };
     let realisations = match hn.realisations {
@@ -1021,6 +1031,11 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
                 "numerics.hysteresis.quadrature_tolerance",
             )?
             .expect("default"),
+            footprint_elements: int_field(
+                per_level(hn.footprint_elements, level),
+                "numerics.hysteresis.footprint_elements",
+                if level == Level::Ci { 100 } else { 300 },
+            )?,
         },
         wet: resolve_wet_numerics(rn.wet.as_ref(), level)?,
         fe: resolve_fe_numerics(rn.fe.as_ref(), level)?,

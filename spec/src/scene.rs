@@ -35,6 +35,9 @@ pub struct RawTire {
     pub patch_length: Option<RawQuantity>,
     pub crown_radius: Option<RawQuantity>,
     pub tread_depth: Option<RawQuantity>,
+    pub tread_thickness: Option<RawQuantity>,
+    pub belt_thickness: Option<RawQuantity>,
+    pub belt_modulus: Option<RawQuantity>,
     pub rubber: Option<serde_yaml::Value>,
 }
 
@@ -193,6 +196,7 @@ pub struct RawHysteresisNumerics {
     pub pressure: Option<String>,
     pub realisations: Option<u64>,
     pub quadrature_tolerance: Option<RawQuantity>,
+    pub footprint_elements: Option<PerLevel>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

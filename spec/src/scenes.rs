@@ -31,6 +31,10 @@ pub const CANONICAL: &[(&str, &str)] = &[
         include_str!("../scenes/hysteresis-synthetic.yaml"),
     ),
     (
+        "hysteresis-footprint",
+        include_str!("../scenes/hysteresis-footprint.yaml"),
+    ),
+    (
         "wet-inclined-pad",
         include_str!("../scenes/wet-inclined-pad.yaml"),
     ),

@@ -10,6 +10,7 @@ pub mod cli;
 pub mod converge;
 pub mod error;
 pub mod fe_block;
+pub mod fe_footprint;
 pub mod fe_sliding;
 pub mod golden;
 pub mod output;

@@ -172,10 +172,14 @@ fn hysteresis_tables(sc: &skid_spec::Scene, r: &PointResult) -> Vec<Table> {
     };
     let t = sc.conditions.temperature;
     let tc = t - skid_solver::units::CELSIUS_ZERO;
+    // the patch's mean pressure: over the FE footprint's length when it set the patch
     let nominal = sc
         .tire
         .as_ref()
-        .map(|t| t.load / (t.patch_length * t.width))
+        .map(|t| {
+            let length = r.footprint.as_ref().map_or(t.patch_length, |f| f.length);
+            t.load / (length * t.width)
+        })
         .unwrap_or(0.0);
     let mut a = Table::new(
         "hysteresis",
@@ -233,7 +237,11 @@ fn hysteresis_tables(sc: &skid_spec::Scene, r: &PointResult) -> Vec<Table> {
             e.push(vec![w.into(), s.into(), l.into()]);
         }
     }
-    vec![a, p, e]
+    let mut tables = vec![a, p, e];
+    if let Some(f) = &r.footprint {
+        tables.push(crate::fe_footprint::table(f));
+    }
+    tables
 }
 
 /// wet.csv and film_pressure.csv for a validation geometry.

@@ -39,6 +39,8 @@ pub struct PointResult {
     pub material: Option<Material>,
     /// Hysteresis model, one result per speed.
     pub hysteresis: Option<Vec<PatchResult>>,
+    /// The FE tire footprint that fed the hysteresis patch (`pressure: fe`).
+    pub footprint: Option<skid_solver::fe::footprint::Footprint>,
     /// Wet model on a validation geometry: per speed (pad) or one (squeeze strip).
     pub film: Option<Vec<PadResult>>,
     /// Wet model on the tire: one point per speed.
@@ -62,6 +64,7 @@ impl PointResult {
             ifi: None,
             material: None,
             hysteresis: None,
+            footprint: None,
             film: None,
             wet: None,
             fe_block: None,
@@ -168,16 +171,27 @@ pub fn run_point(scene: &Scene) -> Result<PointResult, RunError> {
                     .map_err(&err)?;
                 let m = r.material.as_ref().expect("planned after material");
                 let h = &scene.numerics.hysteresis;
+                let mut length = tire.patch_length;
                 let shape = match h.pressure {
                     "uniform" => PressureShape::Uniform,
                     "parabolic" => PressureShape::Parabolic,
+                    "fe" => {
+                        let f = crate::fe_footprint::run(scene, m).map_err(&err)?;
+                        length = f.length;
+                        let shape = PressureShape::Profile {
+                            x: f.x.clone(),
+                            pressure: f.pressure.clone(),
+                        };
+                        r.footprint = Some(f);
+                        shape
+                    }
                     _ => PressureShape::Random {
                         realisations: h.realisations,
                         seed: scene.pavement.seed,
                     },
                 };
                 let patch = Patch {
-                    length: tire.patch_length,
+                    length,
                     width: tire.width,
                     load: tire.load,
                 };
@@ -187,7 +201,7 @@ pub fn run_point(scene: &Scene) -> Result<PointResult, RunError> {
                     .conditions
                     .speeds
                     .par_iter()
-                    .map(|&v| mu_patch(&d, m, &patch, shape, v * slip, t, h.quadrature_tolerance))
+                    .map(|&v| mu_patch(&d, m, &patch, &shape, v * slip, t, h.quadrature_tolerance))
                     .collect();
                 r.hysteresis = Some(res.map_err(&err)?);
             }

@@ -11,6 +11,9 @@
 //!   δ_i = max(0, s_i − d) with d the GW separation at the mean pressure; σ_i ∝ δ_i with
 //!   the constant from the load balance; a 3 × 3 neighbourhood average spreads each
 //!   contact to its neighbours; the realisations are averaged.
+//! - `Profile`: a pressure p(x) along the sliding direction from elsewhere — the FE tire
+//!   footprint ([`crate::fe::footprint`], where the dissertation's two methods meet) —
+//!   interpolated linearly at the element centres, uniform across, scaled to the load.
 
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
@@ -21,11 +24,33 @@ use super::friction::{SpeedTerms, SurfaceDescriptors};
 use crate::material::Material;
 use crate::SolverError;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PressureShape {
     Uniform,
     Parabolic,
-    Random { realisations: usize, seed: u64 },
+    Random {
+        realisations: usize,
+        seed: u64,
+    },
+    /// Pressure (Pa) at increasing positions x (m) along the sliding direction; the patch
+    /// spans x[0] … x[last], so [`Patch::length`] must be that span.
+    Profile {
+        x: Vec<f64>,
+        pressure: Vec<f64>,
+    },
+}
+
+/// Linear interpolation of (x, p) at `at` (x increasing; clamped to the ends).
+fn interpolate(x: &[f64], p: &[f64], at: f64) -> f64 {
+    let k = x.partition_point(|&v| v <= at);
+    if k == 0 {
+        return p[0];
+    }
+    if k >= x.len() {
+        return p[x.len() - 1];
+    }
+    let s = (at - x[k - 1]) / (x[k] - x[k - 1]);
+    p[k - 1] + s * (p[k] - p[k - 1])
 }
 
 /// The equivalent rectangular patch.
@@ -74,7 +99,7 @@ fn normalise(p: &mut [f64], area: f64, load: f64) {
 pub fn pressure_field(
     p: &Patch,
     s: &SurfaceDescriptors,
-    shape: PressureShape,
+    shape: &PressureShape,
     terms: &SpeedTerms,
 ) -> Result<(usize, usize, Vec<f64>), SolverError> {
     let (nx, ny) = grid(p, s);
@@ -88,7 +113,25 @@ pub fn pressure_field(
                 1.5 * mean * (1.0 - 4.0 * x * x)
             })
             .collect(),
-        PressureShape::Random { realisations, seed } => {
+        PressureShape::Profile { x, pressure } => {
+            let ok = x.len() >= 2
+                && x.len() == pressure.len()
+                && x.windows(2).all(|w| w[1] > w[0])
+                && pressure.iter().all(|v| *v >= 0.0 && v.is_finite());
+            if !ok {
+                return Err(SolverError::InsufficientData {
+                    what: "patch pressure profile",
+                    message: "needs ≥ 2 points, increasing x and finite pressures ≥ 0".into(),
+                });
+            }
+            (0..nx * ny)
+                .map(|k| {
+                    let at = x[0] + ((k % nx) as f64 + 0.5) / nx as f64 * p.length;
+                    interpolate(x, pressure, at)
+                })
+                .collect()
+        }
+        &PressureShape::Random { realisations, seed } => {
             let k = 4.0 / 3.0
                 * s.summit_density
                 * terms.e_star
@@ -145,7 +188,7 @@ pub fn mu_patch(
     s: &SurfaceDescriptors,
     m: &Material,
     p: &Patch,
-    shape: PressureShape,
+    shape: &PressureShape,
     speed: f64,
     temperature: f64,
     rel_tol: f64,

@@ -282,7 +282,7 @@ fn uniform_patch() -> Result<f64, String> {
         &s,
         &m,
         &p,
-        PressureShape::Uniform,
+        &PressureShape::Uniform,
         17.88,
         293.15,
         1e-10,
@@ -298,6 +298,35 @@ fn uniform_patch() -> Result<f64, String> {
         },
     ))?;
     Ok(rel(r.mu, pt.mu))
+}
+
+/// A pressure profile (the FE footprint's way in, `numerics.hysteresis.pressure: fe`)
+/// sampled from the parabolic distribution at 2001 points gives the parabolic patch's μ:
+/// relative difference of the two patch results.
+fn profile_patch() -> Result<f64, String> {
+    let m = e(Material::resolve(&MaterialInput {
+        e_inf: Some(3e6),
+        prony: test_prony().terms,
+        ..Default::default()
+    }))?;
+    let p = Patch {
+        length: 0.18,
+        width: 0.08,
+        load: 4826.0,
+    };
+    let s = descriptors();
+    let x: Vec<f64> = (0..2001)
+        .map(|i| p.length * (i as f64 / 2000.0 - 0.5))
+        .collect();
+    let shape = PressureShape::Profile {
+        pressure: x
+            .iter()
+            .map(|v| 1.0 - 4.0 * v * v / (p.length * p.length))
+            .collect(),
+        x,
+    };
+    let run = |shape: &PressureShape| e(mu_patch(&s, &m, &p, shape, 17.88, 293.15, 1e-10));
+    Ok(rel(run(&shape)?.mu, run(&PressureShape::Parabolic)?.mu))
 }
 
 pub(super) fn checks() -> Vec<Check> {
@@ -317,6 +346,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "hysteresis.integral.maxwell_beta3", source: "eq. 2.29 integral, one Maxwell element, β = 3", tolerance: 1e-9, justification: "closed form ln(u2/u1) − ½ln(...); GK15 at rel. 1e-11", measure: || maxwell_integral(3.0) },
         Check { id: "hysteresis.integral.refinement", source: "GK15 rule refined: 1, 2, 4, 8 panels over 7 decades", tolerance: 0.1, justification: "error falls at every step; from 2 panels on each halving cuts it ≥ 10× until round-off", measure: integral_refinement },
         Check { id: "hysteresis.integral.estimate_bounds_error", source: "GK15 error estimate |K15 − G7|", tolerance: 1.0, justification: "actual/estimated error ≤ 1: the reported error is conservative", measure: integral_estimate_bounds },
+        Check { id: "hysteresis.patch.profile_matches_parabolic", source: "§2.3.4 patch sum with a sampled pressure profile (the FE footprint's input): a 2001-point sample of the parabolic distribution against the parabolic patch", tolerance: 1e-6, justification: "linear interpolation of a parabola between samples L/2000 apart: element pressures off by ≤ (L/2000)²·|p''|/8 ≈ 1e-6 of the peak, μ by less", measure: profile_patch },
         Check { id: "hysteresis.patch.uniform_equals_point", source: "§2.3.4 patch sum, uniform pressure", tolerance: 1e-14, justification: "Σμσ_iA_i/W with σ_i = W/A is the point model: round-off of the sum", measure: uniform_patch },
     ]
 }
