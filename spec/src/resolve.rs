@@ -351,6 +351,36 @@ fn check_fe_profile_cell(
     Ok(())
 }
 
+/// The FE footprint's section must fit the tire (`numerics.hysteresis.pressure: fe`): tread
+/// and belt inside the radius, and a membrane footprint W/(p_i B) shorter than
+/// [`MAX_FOOTPRINT_RATIO`](skid_solver::fe::footprint::MAX_FOOTPRINT_RATIO) of the diameter.
+fn check_footprint(t: &Tire) -> Result<(), SpecError> {
+    use skid_solver::fe::footprint::MAX_FOOTPRINT_RATIO;
+    if t.tread_thickness + t.belt_thickness >= 0.5 * t.radius {
+        return Err(SpecError::invalid(
+            "tire.tread_thickness",
+            format!("{} m", t.tread_thickness),
+            format!(
+                "tread + belt thickness below half the tire radius ({} m) for the FE footprint",
+                t.radius
+            ),
+        ));
+    }
+    let ratio = t.load / (t.inflation * t.width * 2.0 * t.radius);
+    if !(ratio < MAX_FOOTPRINT_RATIO) {
+        return Err(SpecError::invalid(
+            "tire.load",
+            format!("{} N", t.load),
+            format!(
+                "a membrane footprint load/(inflation·width) = {:.3} m below {MAX_FOOTPRINT_RATIO} of the tire diameter ({} m) for the FE footprint (numerics.hysteresis.pressure: fe)",
+                t.load / (t.inflation * t.width),
+                2.0 * t.radius
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The value a [`PerLevel`] count takes at `level` (`None`: the schema default).
 fn per_level(v: Option<PerLevel>, level: Level) -> Option<u64> {
     match v? {
@@ -1100,6 +1130,11 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
         }
         if fe_sliding {
             check_fe_profile_cell(&pavement.surface, &numerics.fe)?;
+        }
+        if *a == Analysis::Hysteresis && numerics.hysteresis.pressure == "fe" {
+            if let Some(t) = &tire {
+                check_footprint(t)?;
+            }
         }
         if *a == Analysis::Wet && water.is_none() {
             return Err(SpecError::missing(

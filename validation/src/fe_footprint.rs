@@ -6,7 +6,9 @@
 //! and the footprint's length the patch length (docs/models/fe.md, "The tire footprint").
 
 use skid_solver::fe::contact::Obstacle;
-use skid_solver::fe::footprint::{footprint, tire_section, Footprint, TireSection};
+use skid_solver::fe::footprint::{
+    footprint, tire_section, Footprint, TireSection, MAX_FOOTPRINT_RATIO,
+};
 use skid_solver::fe::{solve, FeNumerics, Law, Model};
 use skid_solver::material::Material;
 use skid_solver::SolverError;
@@ -16,10 +18,6 @@ use crate::table::Table;
 
 /// Poisson ratio of the belt (skid's stand-in: a belt-and-carcass layer, docs/models/fe.md).
 pub const BELT_POISSON: f64 = 0.3;
-
-/// Largest membrane footprint length over the tire diameter, W/(p_i·B·2R), that the sector
-/// model takes: above it the flattened belt would reach beyond ±53° of the wheel.
-pub const MAX_FOOTPRINT_RATIO: f64 = 0.8;
 
 /// The section a scene describes: sector half-angle 2.4 × the membrane footprint's
 /// half-angle asin(W/(2R p_i B)) (at most 85°; the LWST at 24 psi over 80 mm gets ±75°);

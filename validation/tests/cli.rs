@@ -813,3 +813,42 @@ fn fe_block_writes_fields_and_vtu_series() {
         assert!(!vtu.contains("NaN") && !vtu.contains("inf"));
     }
 }
+
+/// `numerics.hysteresis.pressure: fe` on a tire whose membrane footprint W/(p_i B) would
+/// exceed 0.8 of its diameter (14 psi: 0.625 m on a 0.7 m tire — shorter than the diameter,
+/// so the patch itself is valid): exit 2, the load named, nothing written — the spec refuses
+/// it before the FE runs.
+#[test]
+fn footprint_longer_than_the_tire_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = r#"schema: 1
+name: long-footprint
+tire:
+  load: 1085 lbf
+  inflation: 14 psi
+  radius: 0.35 m
+  width: 80 mm
+  rubber: { e_inf: 3 MPa, prony: [{ e: 1 MPa, tau: 1e-3 s }] }
+pavement: { kind: self_affine, fractal_dimension: 2.3, xi_par: 8 mm, xi_perp: 0.8 mm, lambda_min: 0.2 mm, length: 0.2 m, spacing: 0.05 mm, seed: 7 }
+conditions: { speed: [30 mph] }
+analyses: [texture, hysteresis]
+numerics: { hysteresis: { pressure: fe } }
+"#;
+    std::fs::write(dir.path().join("s.yaml"), scene).unwrap();
+    let o = run_in(dir.path(), &["run", "s.yaml", "--out", "o", "--quiet"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("tire.load") && err.contains("FE footprint"),
+        "{err}"
+    );
+    assert!(!dir.path().join("o").exists(), "output written");
+    // the same tire at 24 psi is accepted (the check is the footprint's, not the tire's)
+    std::fs::write(dir.path().join("s.yaml"), scene.replace("14 psi", "24 psi")).unwrap();
+    let o = run_in(
+        dir.path(),
+        &["run", "s.yaml", "--out", "o", "--quiet", "--level", "ci"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.path().join("o/long-footprint/footprint.csv").is_file());
+}

@@ -18,6 +18,11 @@ use super::model::{Amplitude, Dirichlet, FeProblem};
 use super::newton::FeSolution;
 use super::shape::Kind;
 
+/// Largest membrane footprint length over the tire diameter, W/(p_i·B·2R), that a scene's
+/// sector model takes (skid's bound): above it the flattened belt would reach beyond ±53°
+/// of the wheel, and the sector (≤ ±85°) would no longer hold the footprint with room.
+pub const MAX_FOOTPRINT_RATIO: f64 = 0.8;
+
 /// A plane-strain section of a smooth tire in its rolling plane (issue #7: "a simplified
 /// smooth test tire — tread rubber on a stiff belt (ring or cylinder section, 2-D or 3-D),
 /// inflated to the test pressure and loaded to the LWST load"): a ring sector of tread
