@@ -35,6 +35,7 @@ pub struct Figure {
 const FE: Missing = Missing::Data("the FE sliding cell runs (issue #7, in progress; exercise scenes fe-sliding-2d on hemispheres, fe-random-2d on a random profile), but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FE_WATER: Missing = Missing::Data("the FE water-level seal (§1.8.3: effective surface max(r, water level)) is in the sliding procedure, but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FIELD: Missing = Missing::Data("the field measurements are only in figures the text copy lacks (golden/field/README.md); skid's model drag at the field conditions is in the default scene's wet.csv (lwst-wet-field, converged at both levels)");
+const FOOTPRINT: Missing = Missing::Data("the FE tire footprint and the analytical model on it run (issue #7: numerics.hysteresis.pressure: fe, exercise scene hysteresis-footprint, footprint.csv and patch_pressure.csv), but on a stand-in tire section and a synthetic rubber: the dissertation gives neither the E524 tire's construction nor its SBR's constants (docs/materials.md)");
 const SBR: Missing = Missing::Data("the dissertation's SBR constants are not printed and no citable SBR data set is in skid yet (docs/materials.md); the field measurements are only in figures the text copy lacks");
 
 /// Every figure issue #8 lists, in the dissertation's order.
@@ -103,7 +104,7 @@ pub const FIGURES: &[Figure] = &[
         section: "§2.3, §2.3.5",
         statement: "Averaged random pressure distribution under the tire.",
         model: "hysteresis",
-        missing: Some(SBR),
+        missing: Some(FOOTPRINT),
     },
     Figure {
         id: "2.8",
