@@ -324,13 +324,32 @@ fn check_fe_profile_cell(
         S::SelfAffine(g) => &g.grid,
         _ => return Ok(()),
     };
-    if grid.width.is_some() || fe.dimension != 2 {
-        return Ok(());
-    }
     // an invalid sample count is the surface's own error, reported when it is generated
-    let Ok((nx, _)) = grid.shape() else {
+    let Ok((nx, ny)) = grid.shape() else {
         return Ok(());
     };
+    match (grid.width.is_some(), fe.dimension) {
+        (false, 2) => {}
+        (true, 3) => {
+            // a 3-D cell is one period both ways, an element per sample along x
+            if nx * ny > 1600 {
+                return Err(SpecError::invalid(
+                    "pavement.width",
+                    format!("{} m × {} m ({nx} × {ny} samples)", grid.length, grid.width.unwrap_or(0.0)),
+                    "at most 1600 samples of pavement.spacing (e.g. 40 × 40) for a 3-D FE sliding cell (the cell is one period of the field both ways, an element per sample)",
+                ));
+            }
+            if fe.elements_per_pitch < nx {
+                return Err(SpecError::invalid(
+                    "numerics.fe.elements_per_pitch",
+                    fe.elements_per_pitch.to_string(),
+                    format!("at least the field's {nx} samples along x (one element per sample)"),
+                ));
+            }
+            return Ok(());
+        }
+        _ => return Ok(()), // the stage says it is unavailable, with the reason
+    }
     let samples = nx as f64;
     if samples > 1000.0 {
         return Err(SpecError::invalid(

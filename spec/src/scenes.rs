@@ -30,6 +30,7 @@ pub const CANONICAL: &[(&str, &str)] = &[
         "hysteresis-synthetic",
         include_str!("../scenes/hysteresis-synthetic.yaml"),
     ),
+    ("fe-random-3d", include_str!("../scenes/fe-random-3d.yaml")),
     (
         "hysteresis-footprint",
         include_str!("../scenes/hysteresis-footprint.yaml"),

@@ -464,3 +464,20 @@ fn fe_random_profile_cell_is_checked() {
         &["pavement.length", "4000 samples", "at most 1000"],
     );
 }
+
+/// The 3-D random cell's rules (`fe-random-3d`): an element per field sample along x, and
+/// at most 1600 samples (the cell is one period both ways) — each refused with the field,
+/// the value and the bound.
+#[test]
+fn fe_random_field_cell_is_checked() {
+    let yaml = skid_spec::scenes::canonical_yaml("fe-random-3d").unwrap();
+    load_str(yaml, None).unwrap();
+    expect(
+        &yaml.replace("elements_per_pitch: 12", "elements_per_pitch: 6"),
+        &["numerics.fe.elements_per_pitch", "6", "12 samples"],
+    );
+    expect(
+        &yaml.replace("  width: 3 mm", "  width: 40 mm"),
+        &["pavement.width", "12 × 160 samples", "at most 1600"],
+    );
+}

@@ -3,14 +3,15 @@
 //! inflation pressure (the dissertation's nominal contact pressure), then slid over the
 //! hemisphere lattice at each scene speed; friction over the last pitch, from dissipated energy
 //! and from the mean tangential force (`fe.csv`). 2-D: plane strain across a row of caps
-//! (cylinders); 3-D: the square lattice. With water, the valleys hold it as a frictionless
+//! (cylinders), or one period of a generated random profile; 3-D: the square lattice, or one
+//! period (both ways) of a generated random height field. With water, the valleys hold it as a frictionless
 //! rigid seal (§1.8.3, [`seal_level`]).
 
 use rayon::prelude::*;
-use skid_solver::fe::contact::{Obstacle, ProfileCell};
+use skid_solver::fe::contact::{FieldCell, Obstacle, ProfileCell};
 use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
-    pressure_loaded, sliding_cell, sliding_cell_3d, sliding_cell_over,
+    pressure_loaded, sliding_cell, sliding_cell_3d, sliding_cell_3d_over, sliding_cell_over,
 };
 use skid_solver::fe::{solve, FeNumerics, Law, Model};
 use skid_solver::material::Material;
@@ -50,13 +51,11 @@ pub fn seal_level(scene: &Scene, bottom: f64) -> Option<f64> {
 /// Why the sliding procedure cannot run this scene (yet), if it cannot.
 pub fn unavailable(scene: &Scene) -> Option<String> {
     let random = |width: Option<f64>| {
-        if width.is_some() {
-            Some("FE sliding on a 2-D random field (a 3-D random cell) is not implemented yet (issue #7); a 1-D profile (no pavement.width) runs in 2-D".into())
-        } else if scene.numerics.fe.dimension == 3 {
-            Some("a 3-D FE sliding cell needs a 2-D surface; 3-D random cells are not implemented yet (issue #7): use numerics.fe.dimension: 2".into())
-        } else {
-            None
-        }
+        match (width.is_some(), scene.numerics.fe.dimension) {
+        (true, 2) => Some("FE sliding on a 2-D random field needs a 3-D cell: use numerics.fe.dimension: 3 (a 1-D profile, without pavement.width, runs in 2-D)".into()),
+        (false, 3) => Some("a 3-D FE sliding cell on a random pavement needs a 2-D field (pavement.width); a 1-D profile runs in 2-D (numerics.fe.dimension: 2)".into()),
+        _ => None,
+    }
     };
     match &scene.pavement.surface {
         SurfaceParams::Hemispheres(_) => None,
@@ -75,6 +74,8 @@ enum CellPavement {
     Lattice { radius: f64, pitch: f64 },
     /// One period of a generated random profile (FFT synthesis: periodic with its length).
     Profile(ProfileCell),
+    /// One period (both ways) of a generated random height field: a 3-D cell.
+    Field(FieldCell),
 }
 
 impl CellPavement {
@@ -83,6 +84,7 @@ impl CellPavement {
         match self {
             CellPavement::Lattice { pitch, .. } => *pitch,
             CellPavement::Profile(c) => c.period,
+            CellPavement::Field(c) => c.period[0],
         }
     }
 
@@ -92,6 +94,7 @@ impl CellPavement {
         match self {
             CellPavement::Lattice { radius, .. } => 1e-3 * radius,
             CellPavement::Profile(c) => 1e-3 * c.rms,
+            CellPavement::Field(c) => 1e-3 * c.rms,
         }
     }
 
@@ -100,6 +103,7 @@ impl CellPavement {
         match self {
             CellPavement::Lattice { radius, .. } => -radius,
             CellPavement::Profile(c) => c.bottom,
+            CellPavement::Field(c) => c.bottom,
         }
     }
 
@@ -108,6 +112,7 @@ impl CellPavement {
         match self {
             CellPavement::Lattice { radius, .. } => *radius,
             CellPavement::Profile(c) => -c.bottom,
+            CellPavement::Field(c) => -c.bottom,
         }
     }
 }
@@ -120,8 +125,13 @@ fn cell_pavement(scene: &Scene, surface: &Surface) -> Result<CellPavement, Solve
             Ok(CellPavement::Lattice { radius, pitch })
         }
         (_, Surface::Profile(p)) => Ok(CellPavement::Profile(ProfileCell::new(p))),
-        _ => unreachable!("checked by unavailable(): hemispheres or a 1-D profile"),
+        (_, Surface::Field(f)) => Ok(CellPavement::Field(FieldCell::new(f))),
     }
+}
+
+/// Elements across a 3-D random cell: the spacing along x kept across, ⌈n·L_y/L_x⌉.
+pub fn field_elements_across(along: usize, period: [f64; 2]) -> usize {
+    ((along as f64 * period[1] / period[0]).ceil() as usize).max(1)
 }
 
 /// Run the sliding procedure at every scene speed (in parallel, results in speed order).
@@ -152,6 +162,21 @@ pub fn run(
                     pitch,
                     f.block[2],
                     [f.elements_per_pitch, f.elements[2]],
+                    0.0,
+                    f.press_time,
+                    speed,
+                    slide * pitch,
+                ),
+                CellPavement::Field(c) => sliding_cell_3d_over(
+                    law.clone(),
+                    c.obstacle.clone(),
+                    c.period,
+                    f.block[2],
+                    [
+                        f.elements_per_pitch,
+                        field_elements_across(f.elements_per_pitch, c.period),
+                        f.elements[2],
+                    ],
                     0.0,
                     f.press_time,
                     speed,

@@ -33,6 +33,15 @@ pub enum Obstacle {
         second: Vec<f64>,
         periodic: bool,
     },
+    /// A sampled height field periodic in x and y (`shape` = samples along x, y, spacing
+    /// `spacing` in both; period = shape × spacing), interpolated by the tensor-product
+    /// periodic cubic spline: `coefficients` are its B-spline coefficients, row-major
+    /// (`j·nx + i`) — C² everywhere, across both wraps.
+    PeriodicField {
+        spacing: f64,
+        shape: [usize; 2],
+        coefficients: Vec<f64>,
+    },
     /// Water trapped in the valleys of `surface` up to `level` (in the surface's height
     /// frame), acting as a frictionless rigid seal (dissertation §1.8.3, the viscous
     /// hydroplaning model): the effective surface is max(r, level) — flat at the level where
@@ -86,6 +95,14 @@ fn periodic_spline_second(y: &[f64], h: f64) -> Vec<f64> {
     let rhs: Vec<f64> = (0..n)
         .map(|i| 6.0 * (y[(i + 1) % n] - 2.0 * y[i] + y[(i + n - 1) % n]) / (h * h))
         .collect();
+    cyclic_141(&rhs)
+}
+
+/// Solve the cyclic system $x_{i-1} + 4x_i + x_{i+1} = r_i$ (indices mod N, N ≥ 3): the
+/// Thomas algorithm with the Sherman–Morrison correction for the two corner entries (Press
+/// et al., *Numerical Recipes*, 3rd ed., §2.7.2, "cyclic tridiagonal systems").
+fn cyclic_141(rhs: &[f64]) -> Vec<f64> {
+    let n = rhs.len();
     // diagonal 4, off-diagonals 1, corners α = β = 1; γ = −b₀
     let gamma = -4.0;
     let mut diag = vec![4.0; n];
@@ -108,13 +125,64 @@ fn periodic_spline_second(y: &[f64], h: f64) -> Vec<f64> {
         }
         x
     };
-    let x = thomas(&rhs);
+    let x = thomas(rhs);
     let mut u = vec![0.0; n];
     u[0] = gamma;
     u[n - 1] = 1.0;
     let z = thomas(&u);
     let fact = (x[0] + x[n - 1] / gamma) / (1.0 + z[0] + z[n - 1] / gamma);
     x.iter().zip(&z).map(|(xi, zi)| xi - fact * zi).collect()
+}
+
+/// Uniform cubic B-spline weights of the four coefficients around a point at fraction `t`
+/// of its cell, and their first and second derivatives in `t`.
+fn bspline(t: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let s = 1.0 - t;
+    (
+        [
+            s * s * s / 6.0,
+            (3.0 * t * t * t - 6.0 * t * t + 4.0) / 6.0,
+            (-3.0 * t * t * t + 3.0 * t * t + 3.0 * t + 1.0) / 6.0,
+            t * t * t / 6.0,
+        ],
+        [
+            -0.5 * s * s,
+            1.5 * t * t - 2.0 * t,
+            -1.5 * t * t + t + 0.5,
+            0.5 * t * t,
+        ],
+        [s, 3.0 * t - 2.0, 1.0 - 3.0 * t, t],
+    )
+}
+
+/// One period of a generated random height field as the rigid pavement of a 3-D sliding
+/// cell ([`ProfileCell`]'s 2-D counterpart): the periodic-field obstacle with its highest
+/// sample at height 0, the periods along x and y, the lowest sample and the rms height.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldCell {
+    pub obstacle: Obstacle,
+    /// Periods along x and y = samples × spacing (m).
+    pub period: [f64; 2],
+    /// Lowest sample below the top one (m, negative).
+    pub bottom: f64,
+    /// Standard deviation of the heights (m).
+    pub rms: f64,
+}
+
+impl FieldCell {
+    /// The cell of `field` (at least 3 × 3 samples).
+    pub fn new(field: &crate::surface::HeightField) -> FieldCell {
+        let top = field.z.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let z: Vec<f64> = field.z.iter().map(|v| v - top).collect();
+        let n = z.len() as f64;
+        let mean = z.iter().sum::<f64>() / n;
+        FieldCell {
+            bottom: z.iter().cloned().fold(f64::INFINITY, f64::min),
+            rms: (z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt(),
+            period: [field.dx * field.nx as f64, field.dx * field.ny as f64],
+            obstacle: Obstacle::periodic_field(field.dx, [field.nx, field.ny], &z),
+        }
+    }
 }
 
 /// One period of a generated random profile as the rigid pavement of a sliding cell (the
@@ -164,6 +232,31 @@ impl Obstacle {
             heights,
             second,
             periodic: true,
+        }
+    }
+
+    /// A periodic height field: `heights` row-major (`j·nx + i`, `shape` = [nx, ny], each
+    /// ≥ 3) sampled every `spacing`, interpolated by the tensor-product periodic cubic
+    /// spline. Its B-spline coefficients solve $(c_{i-1} + 4c_i + c_{i+1})/6 = z_i$ along
+    /// every row, then along every column (the spline interpolates the samples; de Boor,
+    /// *A Practical Guide to Splines*, ch. XVII, tensor-product interpolation).
+    pub fn periodic_field(spacing: f64, shape: [usize; 2], heights: &[f64]) -> Obstacle {
+        let [nx, ny] = shape;
+        let mut c = heights.to_vec();
+        for j in 0..ny {
+            let rhs: Vec<f64> = c[j * nx..(j + 1) * nx].iter().map(|v| 6.0 * v).collect();
+            c[j * nx..(j + 1) * nx].copy_from_slice(&cyclic_141(&rhs));
+        }
+        for i in 0..nx {
+            let rhs: Vec<f64> = (0..ny).map(|j| 6.0 * c[j * nx + i]).collect();
+            for (j, v) in cyclic_141(&rhs).into_iter().enumerate() {
+                c[j * nx + i] = v;
+            }
+        }
+        Obstacle::PeriodicField {
+            spacing,
+            shape,
+            coefficients: c,
         }
     }
 
@@ -245,6 +338,39 @@ impl Obstacle {
                     height,
                     gradient: [slope, 0.0],
                     hessian: [curv, 0.0, 0.0],
+                }
+            }
+            Obstacle::PeriodicField {
+                spacing,
+                shape,
+                coefficients,
+            } => {
+                let [nx, ny] = *shape;
+                let (u, v) = (x / spacing, y / spacing);
+                let (i, j) = (u.floor(), v.floor());
+                let (bx, dbx, ddbx) = bspline(u - i);
+                let (by, dby, ddby) = bspline(v - j);
+                let (i, j) = (i as i64, j as i64);
+                let (mut z, mut zx, mut zy, mut zxx, mut zxy, mut zyy) =
+                    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+                for l in 0..4 {
+                    let row = (j - 1 + l as i64).rem_euclid(ny as i64) as usize * nx;
+                    for k in 0..4 {
+                        let col = (i - 1 + k as i64).rem_euclid(nx as i64) as usize;
+                        let c = coefficients[row + col];
+                        z += c * bx[k] * by[l];
+                        zx += c * dbx[k] * by[l];
+                        zy += c * bx[k] * dby[l];
+                        zxx += c * ddbx[k] * by[l];
+                        zxy += c * dbx[k] * dby[l];
+                        zyy += c * bx[k] * ddby[l];
+                    }
+                }
+                let h = *spacing;
+                SurfacePoint {
+                    height: z,
+                    gradient: [zx / h, zy / h],
+                    hessian: [zxx / (h * h), zxy / (h * h), zyy / (h * h)],
                 }
             }
             Obstacle::Sealed {
@@ -357,6 +483,53 @@ impl Contact {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The periodic field spline interpolates its samples, is periodic in both directions,
+    /// has the gradient and Hessian of its height (central differences), and reproduces a
+    /// smooth periodic field to the cubic spline's O(h⁴).
+    #[test]
+    fn periodic_field_interpolates_and_differentiates() {
+        use std::f64::consts::PI;
+        let (nx, ny, h) = (32usize, 24usize, 1e-4);
+        let (lx, ly) = (nx as f64 * h, ny as f64 * h);
+        let f = |x: f64, y: f64| {
+            1e-4 * (2.0 * PI * x / lx).cos() * (2.0 * PI * y / ly).cos()
+                + 3e-5 * (4.0 * PI * x / lx + 2.0 * PI * y / ly).sin()
+        };
+        let z: Vec<f64> = (0..nx * ny)
+            .map(|k| f((k % nx) as f64 * h, (k / nx) as f64 * h))
+            .collect();
+        let o = Obstacle::periodic_field(h, [nx, ny], &z);
+        for k in (0..nx * ny).step_by(7) {
+            let (x, y) = ((k % nx) as f64 * h, (k / nx) as f64 * h);
+            assert!((o.at(x, y).height - z[k]).abs() < 1e-16, "sample {k}");
+            assert!((o.at(x + lx, y - 2.0 * ly).height - z[k]).abs() < 1e-16);
+        }
+        let d = 1e-8;
+        let mut worst: f64 = 0.0;
+        for k in 0..40 {
+            let (x, y) = (0.37 * h * k as f64, 0.61 * h * k as f64 - 0.2 * ly);
+            let p = o.at(x, y);
+            let hx = |x: f64, y: f64| o.at(x, y).height;
+            let gx = (hx(x + d, y) - hx(x - d, y)) / (2.0 * d);
+            let gy = (hx(x, y + d) - hx(x, y - d)) / (2.0 * d);
+            let g = |x: f64, y: f64| o.at(x, y).gradient;
+            let xx = (g(x + d, y)[0] - g(x - d, y)[0]) / (2.0 * d);
+            let xy = (g(x, y + d)[0] - g(x, y - d)[0]) / (2.0 * d);
+            let yy = (g(x, y + d)[1] - g(x, y - d)[1]) / (2.0 * d);
+            // slopes ≈ 0.2, curvatures ≈ 500 /m: central differences with d = 1e-8 m leave
+            // O(d²) truncation and ≈ 1e-7 round-off — except across a knot, where the
+            // spline's third derivative jumps (≈ 1e6 /m² here) and the difference of the
+            // gradient errs by ≈ d·jump ≈ 1e-2 /m: 1e-5 of the curvature scale
+            assert!((gx - p.gradient[0]).abs() < 1e-7 && (gy - p.gradient[1]).abs() < 1e-7);
+            for (fd, exact) in [(xx, p.hessian[0]), (xy, p.hessian[1]), (yy, p.hessian[2])] {
+                assert!((fd - exact).abs() < 1e-2, "Hessian {fd} vs {exact}");
+            }
+            worst = worst.max((p.height - f(x, y)).abs());
+        }
+        // (kh)⁴/… with kh = 2π·2/32 ≈ 0.39 for the finer-scale term: ≈ 1e-3 of its amplitude
+        assert!(worst < 2e-7, "interpolation error {worst:e} m");
+    }
 
     /// The seal is max(r, level) rounded over δ: never below either, within δ/4 of the max
     /// (the fillet's largest deviation, at the waterline), exactly the max outside the

@@ -419,53 +419,84 @@ pub fn sliding_cell_3d(
     speed: f64,
     slide_periods: f64,
 ) -> FeProblem {
-    let mut p = sliding_cell(
+    let length = pitch * periods as f64;
+    sliding_cell_3d_over(
         law,
-        pitch,
-        radius,
-        periods,
+        super::contact::Obstacle::Hemispheres {
+            radius,
+            pitch,
+            rows: true,
+        },
+        [length, length],
         height,
-        nx,
-        ny,
+        [nx, nx, ny],
         indentation,
         t_press,
         speed,
-        slide_periods,
-    );
-    let length = pitch * periods as f64;
+        slide_periods * pitch,
+    )
+}
+
+/// The 3-D periodic sliding cell over any rigid `obstacle` periodic with the cell's plan
+/// `size` = [along x, across] (the hemisphere lattice, or one period of a random height
+/// field, [`super::contact::FieldCell`]): `elements` = (along x, across, through the
+/// height), graded ×4 towards the contact face, periodic across x and y, its top face held;
+/// the obstacle rises by `indentation` over `t_press`, then slides `slide` (m) along x at
+/// `speed`. Contact on the bottom face; group 0 = top face.
+#[allow(clippy::too_many_arguments)]
+pub fn sliding_cell_3d_over(
+    law: Law,
+    obstacle: super::contact::Obstacle,
+    size: [f64; 2],
+    height: f64,
+    elements: [usize; 3],
+    indentation: f64,
+    t_press: f64,
+    speed: f64,
+    slide: f64,
+) -> FeProblem {
+    use super::contact::Contact;
     let mesh = Mesh::block(&BlockParams {
         kind: Kind::Hex8,
-        size: [length, length, height],
-        divisions: [nx, nx, ny],
+        size: [size[0], size[1], height],
+        divisions: elements,
         grading: 4.0,
         layers: Vec::new(),
         thickness: 1.0,
     })
     .expect("a valid block");
     let dirichlet = clamped(&mesh, Face::Top, 0);
-    p.periodic = mesh
+    let periodic = mesh
         .periodic_pairs(true)
         .into_iter()
         .filter(|(s, _)| !dirichlet.iter().any(|d| d.node == *s))
         .collect();
-    let h = length / nx as f64;
-    if let Some(c) = p.contact.as_mut() {
-        c.nodes = mesh.face(Face::Bottom);
-        c.obstacle = super::contact::Obstacle::Hemispheres {
-            radius,
-            pitch,
-            rows: true,
-        };
-        c.penalty = super::contact::Contact::auto_penalty(
-            p.laws[0].instantaneous_shear_modulus(),
-            h,
-            3,
-            1.0,
-        );
+    let h = size[0] / elements[0] as f64;
+    let t_end = t_press + slide / speed;
+    let contact = Contact {
+        nodes: mesh.face(Face::Bottom),
+        obstacle,
+        motion: vec![
+            [0.0, 0.0, 0.0, 0.0],
+            [t_press, 0.0, 0.0, indentation],
+            [t_end, speed * (t_end - t_press), 0.0, indentation],
+        ],
+        penalty: Contact::auto_penalty(law.instantaneous_shear_modulus(), h, 3, 1.0),
+        tolerance: 1e-5 * indentation,
+        max_updates: 30,
+    };
+    FeProblem {
+        mesh,
+        laws: vec![law],
+        dirichlet,
+        loads: Vec::new(),
+        amplitude: Amplitude::Ramp { duration: 1.0 },
+        periodic,
+        volumetric: Volumetric::MeanDilatation,
+        contact: Some(contact),
+        ties: Vec::new(),
+        pressure: Vec::new(),
     }
-    p.dirichlet = dirichlet;
-    p.mesh = mesh;
-    p
 }
 
 /// A 2-D periodic sliding cell (the dissertation's §2.2.4.4 procedure on a representative

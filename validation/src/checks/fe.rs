@@ -690,6 +690,65 @@ type WavyRun = (Friction, f64);
 /// kvτ = 0.3 at 32 and 128 for the drive-work ladder.
 const WAVY: [(f64, usize); 5] = [(0.3, 64), (1.0, 64), (3.0, 64), (0.3, 32), (0.3, 128)];
 
+/// §2.2.5 in 3-D on a random height field: without viscoelasticity, steady sliding over one
+/// period of a periodic Gaussian field (0.2 mm rms, ℓ = 1 mm, 3 mm × 3 mm, 0.25 mm samples;
+/// tensor-product periodic spline, `FieldCell`) dissipates nothing, so the mean tangential
+/// force over the last period must vanish with the time step: 12 × 12 × 4 H8, 2 mm of
+/// rubber under a 24 psi plate, 30 mph, two periods at 16 steps each. Returns |μ_F| (μ_E is
+/// 0 exactly: no branches).
+fn field_elastic_limit() -> Result<f64, String> {
+    use skid_solver::fe::contact::FieldCell;
+    use skid_solver::fe::test_problems::sliding_cell_3d_over;
+    use skid_solver::surface::{
+        generate, GaussianAmplitude, GaussianParams, Grid, Surface, SurfaceParams,
+    };
+    let surface = generate(&SurfaceParams::Gaussian(GaussianParams {
+        amplitude: GaussianAmplitude::Rms(2e-4),
+        correlation_length: Some(1e-3),
+        grid: Grid {
+            length: 3e-3,
+            width: Some(3e-3),
+            spacing: 2.5e-4,
+            seed: 11,
+        },
+    }))
+    .map_err(|e| e.to_string())?;
+    let Surface::Field(field) = surface else {
+        return Err("expected a height field".into());
+    };
+    let cell = FieldCell::new(&field);
+    let m = Material::resolve(&MaterialInput {
+        e_inf: Some(skid_solver::test_problems::prony4().e_inf),
+        poisson: Some(0.4995),
+        ..Default::default()
+    })
+    .map_err(|e| e.to_string())?;
+    let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+    let (speed, t_press, per) = (13.4112, 1.0, 16usize);
+    let problem = pressure_loaded(
+        sliding_cell_3d_over(
+            law,
+            cell.obstacle.clone(),
+            cell.period,
+            2e-3,
+            [12, 12, 4],
+            0.0,
+            t_press,
+            speed,
+            2.0 * cell.period[0],
+        ),
+        24.0 * 6894.757,
+        t_press,
+        1e-3 * cell.rms,
+    );
+    let contact = problem.contact.clone().ok_or("contact")?;
+    let model = Model::new(problem).map_err(|e| e.to_string())?;
+    let times = sliding_times(t_press, cell.period[0], speed, 2, per);
+    let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
+    let f = friction(&sol, &contact, 3, cell.period[0]).ok_or("no sliding window")?;
+    Ok(f.mu_force.abs().max(f.mu_energy.abs()))
+}
+
 /// The wavy half-space against its closed form (issue #7: "compare the curve" with
 /// Persson's closed form for a linear viscoelastic half-space): a rigid sinusoid
 /// (λ = 1 mm, ka = 0.02) in full contact with a 1.5 λ deep layer of a standard linear solid
@@ -941,6 +1000,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.random_profile_elastic_limit", source: "§2.2.5 on a random pavement (§2.2.3): without viscoelasticity, steady sliding over one period of a periodic random profile (Gaussian, 0.2 mm rms, ℓ = 1 mm, periodic cubic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-4, justification: "a time-discretisation residue: 6.4e-5 measured at 320 steps per period, 1.6e-6 at 640 (μ_E is 0 exactly: no branches); a seam at the period's wrap or a spline kink would leave a net force that does not fall with the step", measure: || profile_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
         Check { id: "fe.sliding.random_profile_energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T/F_N over the last period of the random-profile cell (fe-random-2d's pavement, synthetic rubber, 24 psi, 30 mph)", tolerance: 0.02, justification: "the issue's bound; at 8 steps per element crossing they differ by the O(Δs²) force average and the window's stored-energy change (1.7 % measured; 1.4 % at 16 steps per element, 5.8 % at 2)", measure: || profile_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
         Check { id: "fe.sliding.random_profile_energy_balance", source: "W_ext = stored + dissipated over the whole random-profile sliding run (press and two periods)", tolerance: 1e-3, justification: "trapezoidal work in time: 1.7e-4 measured at 8 steps per element crossing, 2.4e-5 at 16", measure: || profile_run(true).map(|r| r.1) },
+        Check { id: "fe.sliding.random_field_elastic_limit", source: "§2.2.5 on a 3-D random pavement (§2.2.3; Fig. 2.5's 3-D model): without viscoelasticity, steady sliding of a 3-D cell over one period of a periodic random height field (Gaussian, 0.2 mm rms, ℓ = 1 mm; tensor-product periodic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-3, justification: "a time-discretisation residue, second order: 3.0e-4 at 16 steps per period (the check's), 6.9e-5 at 32; a seam at either wrap or a wrong spline gradient would leave a force that does not fall with the step", measure: field_elastic_limit },
         Check { id: "fe.energy.hyperelastic", source: "W_ext = Ψ for a hyperelastic path (λ = 1 → 3)", tolerance: 1e-6, justification: "trapezoidal work, 2000 steps: O(Δλ²)/12 ≈ 1e-7", measure: energy_hyperelastic },
     ]
 }
