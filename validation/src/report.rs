@@ -327,7 +327,11 @@ pub fn point_tables(sc: Option<&skid_spec::Scene>, r: &PointResult) -> Vec<Table
         v.push(crate::fe_sliding::table(fe));
     }
     if let (Some(sc), Some(w), Some(surface)) = (sc, &r.wet, &r.surface) {
-        v.extend(crate::wet_tire::tables(sc, surface, w));
+        let mu: Option<Vec<f64>> = r
+            .hysteresis
+            .as_ref()
+            .map(|h| h.iter().map(|p| p.mu).collect());
+        v.extend(crate::wet_tire::tables(sc, surface, w, mu.as_deref()));
     }
     v
 }

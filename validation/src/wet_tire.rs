@@ -252,8 +252,17 @@ pub const WET_COLUMNS: &[&str] = &[
 ];
 
 /// `wet.csv`, one row per speed: [`WET_COLUMNS`], then the drag's standard error, the cells,
-/// the time steps and the largest relative water imbalance of the run's solves.
-pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Table> {
+/// the time steps and the largest relative water imbalance of the run's solves; with the
+/// hysteresis model's μ_H per speed (`hysteresis`, when the scene ran it), the solid-contact
+/// friction `contact_friction_n` = contact load × μ_H (issue #5: "comes from the hysteresis
+/// model when it is available (contact load × μ_H), reported separately" — not in
+/// `total_drag_n`); with a displacement-drag coefficient, `inertial_drag_n`.
+pub fn tables(
+    scene: &Scene,
+    surface: &Surface,
+    points: &[WetPoint],
+    hysteresis: Option<&[f64]>,
+) -> Vec<Table> {
     let tire = scene.tire.as_ref().expect("validated");
     let water = scene.water.as_ref().expect("validated");
     let mut columns = WET_COLUMNS.to_vec();
@@ -265,6 +274,9 @@ pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Tabl
         "mass_balance_error",
         "resolved_roughness_mm",
     ]);
+    if hysteresis.is_some() {
+        columns.push("contact_friction_n");
+    }
     // the inertial drag of displacing the standing water, when the scene asks for it
     let displacement = water.displacement_drag_coefficient;
     if displacement.is_some() {
@@ -272,7 +284,7 @@ pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Tabl
     }
     let mut t = Table::new("wet", &columns);
     let rms = roughness(scene, surface);
-    for p in points {
+    for (k, p) in points.iter().enumerate() {
         let num = |f: &dyn Fn(&TireForces) -> f64| {
             p.forces.as_ref().map_or(Cell::Missing, |x| f(x).into())
         };
@@ -308,6 +320,9 @@ pub fn tables(scene: &Scene, surface: &Surface, points: &[WetPoint]) -> Vec<Tabl
             p.mass_error.map_or(Cell::Missing, Cell::Num),
             (p.resolved_roughness * 1e3).into(),
         ];
+        if let Some(mu) = hysteresis {
+            row.push(num(&|f| f.contact_load * mu[k]));
+        }
         if let Some(cd) = displacement {
             row.push(
                 skid_solver::wet::forces::displacement_drag(

@@ -852,3 +852,67 @@ numerics: { hysteresis: { pressure: fe } }
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(dir.path().join("o/long-footprint/footprint.csv").is_file());
 }
+
+/// Issue #5: "solid-contact friction, where there is contact, comes from the hysteresis
+/// model when it is available (contact load × μ_H), reported separately". A wet scene that
+/// also runs the hysteresis model (inline synthetic rubber, self-affine 2-D field, ci) gets
+/// `contact_friction_n` = `contact_load_n` × `mu_hysteresis` row by row, outside
+/// `total_drag_n`; the default scene (no hysteresis: its rubber has no data) has no such
+/// column.
+#[test]
+fn wet_contact_friction_comes_from_the_hysteresis_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = r#"schema: 1
+name: wet-contact-friction
+tire:
+  load: 1085 lbf
+  inflation: 24 psi
+  radius: 0.35 m
+  width: 80 mm
+  rubber:
+    e_inf: 3 MPa
+    prony: [{ e: 20 MPa, tau: 1e-7 s }, { e: 8 MPa, tau: 1e-5 s }, { e: 4 MPa, tau: 1e-3 s }]
+pavement: { kind: self_affine, fractal_dimension: 2.3, xi_par: 8 mm, xi_perp: 0.2 mm, lambda_min: 1 mm, length: 1 m, width: 0.1 m, spacing: 0.5 mm, seed: 5 }
+water: { depth: 1 mm }
+conditions: { speed: [30 mph, 45 mph] }
+analyses: [texture, hysteresis, wet]
+numerics: { level: ci, wet: { pavement_sampling: cell_average } }
+"#;
+    std::fs::write(dir.path().join("s.yaml"), scene).unwrap();
+    let o = run_in(dir.path(), &["run", "s.yaml", "--out", "o", "--quiet"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |f: &str| -> Vec<std::collections::HashMap<String, String>> {
+        let mut r =
+            csv::Reader::from_path(dir.path().join("o/wet-contact-friction").join(f)).unwrap();
+        let h = r.headers().unwrap().clone();
+        r.records()
+            .map(|rec| {
+                let rec = rec.unwrap();
+                h.iter()
+                    .zip(rec.iter())
+                    .map(|(k, v)| (k.to_owned(), v.to_owned()))
+                    .collect()
+            })
+            .collect()
+    };
+    let (hys, wet) = (read("hysteresis.csv"), read("wet.csv"));
+    assert_eq!(hys.len(), 2);
+    for (h, w) in hys.iter().zip(&wet) {
+        let num = |m: &std::collections::HashMap<String, String>, k: &str| -> f64 {
+            m[k].parse()
+                .unwrap_or_else(|_| panic!("{k} = {:?}", m.get(k)))
+        };
+        let expect = num(w, "contact_load_n") * num(h, "mu_hysteresis");
+        assert!(expect > 0.0, "contact carries load and μ_H > 0");
+        assert!((num(w, "contact_friction_n") / expect - 1.0).abs() < 1e-12);
+        // reported separately: the film drag is viscous + pressure drag alone
+        let film = num(w, "viscous_drag_n") + num(w, "pressure_drag_n");
+        assert!((num(w, "total_drag_n") - film).abs() <= 1e-12 * film.abs());
+    }
+    let default = std::fs::read_to_string(golden().join("lwst-wet-field/wet.csv")).unwrap();
+    assert!(!default
+        .lines()
+        .next()
+        .unwrap()
+        .contains("contact_friction_n"));
+}
