@@ -48,3 +48,6 @@ numerics:
     elements_per_pitch: { ci: 40, full: 80 }
     steps_per_pitch: { ci: 80, full: 320 }
     slide_pitches: 2
+    # §2.2.5's "with minus without viscoelasticity": each speed is slid again without the
+    # Prony branches; fe.csv's mu_difference is the difference of the drive work
+    elastic_reference: true

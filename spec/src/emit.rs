@@ -328,5 +328,6 @@ fn fe_value(sc: &Scene) -> Value {
         .put("slide_pitches", int(f.slide_pitches))
         .put("steps_per_pitch", int(f.steps_per_pitch))
         .put("press_time", q(f.press_time, D::Time))
+        .put("elastic_reference", Value::Bool(f.elastic_reference))
         .done()
 }

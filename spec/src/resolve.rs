@@ -307,6 +307,8 @@ pub struct FeSettings {
     pub slide_pitches: usize,
     pub steps_per_pitch: usize,
     pub press_time: f64,
+    /// Also run each speed without viscoelasticity (§2.2.5's difference).
+    pub elastic_reference: bool,
 }
 
 /// FE sliding over a generated random profile (issue #7): the cell is one period of the
@@ -491,6 +493,7 @@ fn resolve_fe_numerics(f: Option<&RawFeNumerics>, level: Level) -> Result<FeSett
             if ci { 10 } else { 80 },
         )?,
         press_time: q(&f.press_time, "press_time")?,
+        elastic_reference: f.elastic_reference.unwrap_or(false),
     })
 }
 

@@ -122,6 +122,7 @@ pub struct RawFeNumerics {
     pub slide_pitches: Option<PerLevel>,
     pub steps_per_pitch: Option<PerLevel>,
     pub press_time: Option<RawQuantity>,
+    pub elastic_reference: Option<bool>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

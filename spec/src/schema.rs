@@ -189,6 +189,7 @@ pub const FIELDS: &[Field] = &[
     Field { default_doc: "10 (full), 2 (ci): ten asperity spacings (dissertation §2.2.5)", min: Bound::Ge(1.0), max: Bound::Le(1000.0), ..f("numerics.fe.slide_pitches", Ty::Integer, "sliding: pitches (a random profile: periods) slid; friction is averaged over the last one. One integer, or per level {ci, full}.") },
     Field { default_doc: "80 (full: μ within 1.6 % of the time-step ladder's extrapolate, docs/reports/convergence.md), 10 (ci)", min: Bound::Ge(4.0), max: Bound::Le(10000.0), ..f("numerics.fe.steps_per_pitch", Ty::Integer, "sliding: time steps per pitch (a random profile: per period) of sliding. One integer, or per level {ci, full}.") },
     Field { default: Some(1e-3), default_doc: "1 ms", min: Bound::Gt(0.0), max: Bound::Le(1e3), ..f("numerics.fe.press_time", Ty::Quantity(D::Time), "sliding: time to ramp the nominal pressure before sliding.") },
+    Field { default_doc: "false", ..f("numerics.fe.elastic_reference", Ty::Bool, "sliding: also slide each speed without the Prony branches and write fe.csv's mu_difference — the dissertation's §2.2.5 energy 'with minus without viscoelasticity' (the drive work of the two runs over the window, over l_s·F_N); doubles the cost.") },
     // ifi
     f("ifi", Ty::Mapping, "ASTM E1960 device constants (F60 = A + B·FR60 + C·TX); needed by the ifi analysis."),
     Field { required: true, ..f("ifi.a", Ty::Quantity(D::Dimensionless), "Device constant A.") },

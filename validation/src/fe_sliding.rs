@@ -33,6 +33,9 @@ pub struct SlidingPoint {
     pub newton_iterations: usize,
     /// Water standing in the lattice's valleys, from their bottoms (m), if any.
     pub water_level: Option<f64>,
+    /// §2.2.5's "with minus without viscoelasticity": (W_drive − W_drive,elastic) /
+    /// (l_s F_N) over the same window, when `numerics.fe.elastic_reference` asks for it.
+    pub mu_difference: Option<f64>,
 }
 
 /// Rounding of the seal's waterline corner, in cap radii (skid's choice: the corner moves
@@ -155,7 +158,7 @@ pub fn run(
         .map(|&v| {
             let speed = v * slip;
             let slide = f.slide_pitches as f64;
-            let cell = match &pave {
+            let build = |law: &Law| match &pave {
                 CellPavement::Profile(c) => sliding_cell_over(
                     law.clone(),
                     c.obstacle.clone(),
@@ -203,34 +206,49 @@ pub fn run(
                     )
                 }
             };
-            // The pavement starts slightly into the rubber: contact holds the plate from the
-            // first step.
-            let mut cell = pressure_loaded(cell, pressure, f.press_time, pave.pre_contact());
-            if let (Some(level), Some(c)) =
-                (seal_level(scene, pave.bottom()), cell.contact.as_mut())
-            {
-                c.obstacle = Obstacle::Sealed {
-                    surface: Box::new(c.obstacle.clone()),
-                    level,
-                    rounding: SEAL_ROUNDING * pave.seal_scale(),
-                };
-            }
-            let contact = cell.contact.clone().expect("a sliding cell has contact");
-            let n_contact = contact.nodes.len();
-            let model = Model::new(cell)?;
-            let times =
-                sliding_times(f.press_time, pitch, speed, f.slide_pitches, f.steps_per_pitch);
-            let numerics = FeNumerics {
-                tolerance: f.tolerance,
-                ..FeNumerics::default()
-            };
-            let sol = solve(&model, &numerics, &times)?;
-            let fr = friction(&sol, &contact, f.dimension, pitch).ok_or_else(|| {
-                SolverError::InsufficientData {
-                    what: "FE sliding friction",
-                    message: "no whole pitch of sliding to average over, or the rubber lost contact with the lattice in it (caps narrower than the contact mesh: raise numerics.fe.elements_per_pitch)".into(),
+            // One sliding run of the cell with `law`: its friction, the solution and the
+            // number of contact candidates.
+            let slide_with = |law: &Law| -> Result<_, SolverError> {
+                // The pavement starts slightly into the rubber: contact holds the plate from
+                // the first step.
+                let mut cell = pressure_loaded(build(law), pressure, f.press_time, pave.pre_contact());
+                if let (Some(level), Some(c)) =
+                    (seal_level(scene, pave.bottom()), cell.contact.as_mut())
+                {
+                    c.obstacle = Obstacle::Sealed {
+                        surface: Box::new(c.obstacle.clone()),
+                        level,
+                        rounding: SEAL_ROUNDING * pave.seal_scale(),
+                    };
                 }
-            })?;
+                let contact = cell.contact.clone().expect("a sliding cell has contact");
+                let model = Model::new(cell)?;
+                let times =
+                    sliding_times(f.press_time, pitch, speed, f.slide_pitches, f.steps_per_pitch);
+                let numerics = FeNumerics {
+                    tolerance: f.tolerance,
+                    ..FeNumerics::default()
+                };
+                let sol = solve(&model, &numerics, &times)?;
+                let fr = friction(&sol, &contact, f.dimension, pitch).ok_or_else(|| {
+                    SolverError::InsufficientData {
+                        what: "FE sliding friction",
+                        message: "no whole pitch of sliding to average over, or the rubber lost contact with the lattice in it (caps narrower than the contact mesh: raise numerics.fe.elements_per_pitch)".into(),
+                    }
+                })?;
+                Ok((fr, sol, contact.nodes.len()))
+            };
+            let (fr, sol, n_contact) = slide_with(&law)?;
+            // §2.2.5: the same run without viscoelastic properties; hysteresis is the
+            // difference of the energy the drive puts in
+            let mu_difference = if f.elastic_reference {
+                let mut elastic = law.clone();
+                elastic.branches.clear();
+                let (fe, _, _) = slide_with(&elastic)?;
+                Some((fr.drive_work - fe.drive_work) / (fr.distance * fr.normal_force))
+            } else {
+                None
+            };
             let last = sol.steps.last().expect("steps were asked for");
             Ok(SlidingPoint {
                 speed,
@@ -240,33 +258,37 @@ pub fn run(
                 contact_area_ratio: last.contact_nodes as f64 / n_contact as f64,
                 newton_iterations: sol.steps.iter().map(|s| s.iterations).sum(),
                 water_level: scene.water.as_ref().map(|w| w.depth),
+                mu_difference,
             })
         })
         .collect()
 }
 
-/// `fe.csv`, one row per speed (the columns).
+/// `fe.csv`, one row per speed (the columns; `mu_difference` last, when the scene
+/// asked for the elastic reference run).
 pub fn table(points: &[SlidingPoint]) -> Table {
-    let mut t = Table::new(
-        "fe",
-        &[
-            "speed_m_s",
-            "pressure_pa",
-            "water_level_mm",
-            "mu_energy",
-            "mu_force",
-            "dissipated_energy_j",
-            "sliding_distance_m",
-            "normal_force_n",
-            "mean_tangential_force_n",
-            "energy_balance_error",
-            "contact_area_ratio",
-            "newton_iterations",
-        ],
-    );
+    let difference = points.iter().any(|p| p.mu_difference.is_some());
+    let mut columns = vec![
+        "speed_m_s",
+        "pressure_pa",
+        "water_level_mm",
+        "mu_energy",
+        "mu_force",
+        "dissipated_energy_j",
+        "sliding_distance_m",
+        "normal_force_n",
+        "mean_tangential_force_n",
+        "energy_balance_error",
+        "contact_area_ratio",
+        "newton_iterations",
+    ];
+    if difference {
+        columns.push("mu_difference");
+    }
+    let mut t = Table::new("fe", &columns);
     for p in points {
         let f = &p.friction;
-        t.push(vec![
+        let mut row = vec![
             p.speed.into(),
             p.pressure.into(),
             p.water_level
@@ -280,7 +302,14 @@ pub fn table(points: &[SlidingPoint]) -> Table {
             p.energy_balance_error.into(),
             p.contact_area_ratio.into(),
             p.newton_iterations.into(),
-        ]);
+        ];
+        if difference {
+            row.push(
+                p.mu_difference
+                    .map_or(crate::table::Cell::Missing, Into::into),
+            );
+        }
+        t.push(row);
     }
     t
 }

@@ -916,3 +916,40 @@ numerics: { level: ci, wet: { pavement_sampling: cell_average } }
         .unwrap()
         .contains("contact_friction_n"));
 }
+
+/// §2.2.5's "with minus without viscoelasticity" (`numerics.fe.elastic_reference`, on in
+/// `fe-random-2d`): the elastic run puts no net work into the rubber over a whole period, so
+/// the difference of the drive works is the viscoelastic run's own, μ_F — at ci within 1 %
+/// (0.5 % measured: the elastic run's residual drive work at 80 steps per period).
+#[test]
+fn fe_elastic_reference_difference_is_the_drive_friction() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run_in(
+        dir.path(),
+        &[
+            "run",
+            "fe-random-2d",
+            "--level",
+            "ci",
+            "--out",
+            "o",
+            "--quiet",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut r = csv::Reader::from_path(dir.path().join("o/fe-random-2d/fe.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    let (f, d) = (col("mu_force"), col("mu_difference"));
+    let mut rows = 0;
+    for rec in r.records() {
+        let rec = rec.unwrap();
+        let (mu_f, mu_d): (f64, f64) = (rec[f].parse().unwrap(), rec[d].parse().unwrap());
+        assert!(
+            (mu_d / mu_f - 1.0).abs() < 1e-2,
+            "μ_diff {mu_d} vs μ_F {mu_f}"
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 2);
+}
