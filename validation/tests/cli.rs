@@ -20,6 +20,14 @@ fn run_in(dir: &Path, args: &[&str]) -> Output {
         .expect("skid runs")
 }
 
+/// `skid run SCENE --level ci --out o --quiet` in `dir`.
+fn run_ci(dir: &Path, scene: &str) -> Output {
+    run_in(
+        dir,
+        &["run", scene, "--level", "ci", "--out", "o", "--quiet"],
+    )
+}
+
 const GOOD: &str = r#"schema: 1
 name: bad-input
 tire: { load: 1085 lbf, inflation: 24 psi, radius: 0.35 m, width: 80 mm }
@@ -130,18 +138,7 @@ fn summary(dir: &Path, scene: &str) -> serde_json::Value {
 #[test]
 fn texture_only_scene_runs_no_material_wet_or_fe_stage() {
     let dir = tempfile::tempdir().unwrap();
-    let o = run_in(
-        dir.path(),
-        &[
-            "run",
-            "self-affine-texture",
-            "--level",
-            "ci",
-            "--out",
-            "o",
-            "--quiet",
-        ],
-    );
+    let o = run_ci(dir.path(), "self-affine-texture");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = summary(&dir.path().join("o"), "self-affine-texture");
     assert_eq!(s["stages"], serde_json::json!(["surface", "texture"]));
@@ -924,18 +921,7 @@ numerics: { level: ci, wet: { pavement_sampling: cell_average } }
 #[test]
 fn fe_elastic_reference_difference_is_the_drive_friction() {
     let dir = tempfile::tempdir().unwrap();
-    let o = run_in(
-        dir.path(),
-        &[
-            "run",
-            "fe-random-2d",
-            "--level",
-            "ci",
-            "--out",
-            "o",
-            "--quiet",
-        ],
-    );
+    let o = run_ci(dir.path(), "fe-random-2d");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut r = csv::Reader::from_path(dir.path().join("o/fe-random-2d/fe.csv")).unwrap();
     let h = r.headers().unwrap().clone();

@@ -455,7 +455,6 @@ pub fn sliding_cell_3d_over(
     speed: f64,
     slide: f64,
 ) -> FeProblem {
-    use super::contact::Contact;
     let mesh = Mesh::block(&BlockParams {
         kind: Kind::Hex8,
         size: [size[0], size[1], height],
@@ -465,13 +464,33 @@ pub fn sliding_cell_3d_over(
         thickness: 1.0,
     })
     .expect("a valid block");
+    let h = size[0] / elements[0] as f64;
+    periodic_cell(law, mesh, obstacle, h, indentation, t_press, speed, slide)
+}
+
+/// The periodic sliding cell on `mesh` (a block: periodic across x, and y in 3-D; its top
+/// face held, group 0; contact on its bottom face with `obstacle`, which starts with its
+/// tops at the rubber, rises by `indentation` over `t_press`, then slides `slide` (m) along
+/// x at `speed`), the penalty scaled to the contact-face element size `h`.
+#[allow(clippy::too_many_arguments)]
+fn periodic_cell(
+    law: Law,
+    mesh: Mesh,
+    obstacle: super::contact::Obstacle,
+    h: f64,
+    indentation: f64,
+    t_press: f64,
+    speed: f64,
+    slide: f64,
+) -> FeProblem {
+    use super::contact::Contact;
+    let dim = mesh.dim();
     let dirichlet = clamped(&mesh, Face::Top, 0);
     let periodic = mesh
-        .periodic_pairs(true)
+        .periodic_pairs(dim == 3)
         .into_iter()
         .filter(|(s, _)| !dirichlet.iter().any(|d| d.node == *s))
         .collect();
-    let h = size[0] / elements[0] as f64;
     let t_end = t_press + slide / speed;
     let contact = Contact {
         nodes: mesh.face(Face::Bottom),
@@ -481,7 +500,7 @@ pub fn sliding_cell_3d_over(
             [t_press, 0.0, 0.0, indentation],
             [t_end, speed * (t_end - t_press), 0.0, indentation],
         ],
-        penalty: Contact::auto_penalty(law.instantaneous_shear_modulus(), h, 3, 1.0),
+        penalty: Contact::auto_penalty(law.instantaneous_shear_modulus(), h, dim, 1.0),
         tolerance: 1e-5 * indentation,
         max_updates: 30,
     };
@@ -554,42 +573,18 @@ pub fn sliding_cell_over(
     speed: f64,
     slide: f64,
 ) -> FeProblem {
-    use super::contact::Contact;
     let [nx, ny] = elements;
     let mesh = quad_block([length, height], [nx, ny], 4.0);
-    let dirichlet = clamped(&mesh, Face::Top, 0);
-    let periodic = mesh
-        .periodic_pairs(false)
-        .into_iter()
-        .filter(|(s, _)| !dirichlet.iter().any(|d| d.node == *s))
-        .collect();
-    let h = length / nx as f64;
-    let t_end = t_press + slide / speed;
-    let contact = Contact {
-        nodes: mesh.face(Face::Bottom),
-        obstacle,
-        // The obstacle's tops start at the rubber (height 0), then rise and slide.
-        motion: vec![
-            [0.0, 0.0, 0.0, 0.0],
-            [t_press, 0.0, 0.0, indentation],
-            [t_end, speed * (t_end - t_press), 0.0, indentation],
-        ],
-        penalty: Contact::auto_penalty(law.instantaneous_shear_modulus(), h, 2, 1.0),
-        tolerance: 1e-5 * indentation,
-        max_updates: 30,
-    };
-    FeProblem {
+    periodic_cell(
+        law,
         mesh,
-        laws: vec![law],
-        dirichlet,
-        loads: Vec::new(),
-        amplitude: Amplitude::Ramp { duration: 1.0 },
-        periodic,
-        volumetric: Volumetric::MeanDilatation,
-        contact: Some(contact),
-        ties: Vec::new(),
-        pressure: Vec::new(),
-    }
+        obstacle,
+        length / nx as f64,
+        indentation,
+        t_press,
+        speed,
+        slide,
+    )
 }
 
 /// Turn a sliding cell ([`sliding_cell`], [`sliding_cell_3d`]) into its pressure-controlled

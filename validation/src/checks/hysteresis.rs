@@ -5,7 +5,9 @@ use std::f64::consts::PI;
 use super::{rel, Check};
 use skid_solver::hysteresis::contact::{f0, f1, f32_, invert_f32};
 use skid_solver::hysteresis::friction::frequency_integral;
-use skid_solver::hysteresis::{mu_hysteresis, mu_patch, HysteresisInput, Patch, PressureShape};
+use skid_solver::hysteresis::{
+    mu_hysteresis, mu_patch, HysteresisInput, Patch, PressureShape, SurfaceDescriptors,
+};
 use skid_solver::material::fit::{fit, DmaPoint, FitOptions};
 use skid_solver::material::{Material, MaterialInput, Prony, PronyTerm, Wlf};
 use skid_solver::quadrature::integrate_gk;
@@ -266,7 +268,9 @@ fn integral_estimate_bounds() -> Result<f64, String> {
 
 use skid_solver::test_problems::descriptors;
 
-fn uniform_patch() -> Result<f64, String> {
+/// The patch checks' inputs: the test rubber, the LWST's 0.18 m × 0.08 m patch under
+/// 4826 N, and the test surface's descriptors.
+fn patch_inputs() -> Result<(Material, Patch, SurfaceDescriptors), String> {
     let m = e(Material::resolve(&MaterialInput {
         e_inf: Some(3e6),
         prony: test_prony().terms,
@@ -277,7 +281,11 @@ fn uniform_patch() -> Result<f64, String> {
         width: 0.08,
         load: 4826.0,
     };
-    let s = descriptors();
+    Ok((m, p, descriptors()))
+}
+
+fn uniform_patch() -> Result<f64, String> {
+    let (m, p, s) = patch_inputs()?;
     let r = e(mu_patch(
         &s,
         &m,
@@ -304,17 +312,7 @@ fn uniform_patch() -> Result<f64, String> {
 /// sampled from the parabolic distribution at 2001 points gives the parabolic patch's μ:
 /// relative difference of the two patch results.
 fn profile_patch() -> Result<f64, String> {
-    let m = e(Material::resolve(&MaterialInput {
-        e_inf: Some(3e6),
-        prony: test_prony().terms,
-        ..Default::default()
-    }))?;
-    let p = Patch {
-        length: 0.18,
-        width: 0.08,
-        load: 4826.0,
-    };
-    let s = descriptors();
+    let (m, p, s) = patch_inputs()?;
     let x: Vec<f64> = (0..2001)
         .map(|i| p.length * (i as f64 / 2000.0 - 0.5))
         .collect();
