@@ -89,3 +89,64 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 8,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x7157_f00d),
+        ..ProptestConfig::default()
+    })]
+
+    /// Stress of the tire footprint (issue #7): over random valid sections — inflation
+    /// 100–400 kPa, load per width such that the membrane footprint is 10–70 % of the
+    /// diameter, tread 4–20 mm, belt 1–4 mm of 0.1–10 GPa, rubber 1–10 MPa — the inflate-and-
+    /// load run either converges, with the ground carrying the load and finite pressures
+    /// ≥ 0, or returns a typed `FeError` with a NaN-free history.
+    #[test]
+    fn footprint_converges_or_fails_typed(
+        inflation in 100e3..400e3f64,
+        ratio in 0.1..0.7f64,
+        tread_mm in 4.0..20.0f64,
+        belt_mm in 1.0..4.0f64,
+        belt_gpa in 0.1..10.0f64,
+        mu_mpa in 0.3..3.3f64,
+    ) {
+        use skid_solver::fe::contact::Obstacle;
+        use skid_solver::fe::footprint::{footprint, tire_section, TireSection};
+        let radius = 0.35;
+        let load = ratio * 2.0 * radius * inflation;
+        let half = (2.4 * ratio.asin()).min(85f64.to_radians());
+        let section = TireSection {
+            radius,
+            tread: tread_mm * 1e-3,
+            belt: belt_mm * 1e-3,
+            half_angle: half,
+            elements: [80, 2, 1],
+            inflation,
+            load,
+            press_time: 1.0,
+        };
+        let mu = mu_mpa * 1e6;
+        let tread = Law::hyperelastic(0.4 * mu, 0.1 * mu, 1000.0 * mu);
+        let e = belt_gpa * 1e9;
+        let belt = Law::hyperelastic(0.25 * e / 1.3, 0.0, e / 1.2);
+        let (problem, surface) = tire_section(tread, belt, &section, Obstacle::Flat, 0.0, 1.0).unwrap();
+        let mesh = problem.mesh.clone();
+        let model = Model::new(problem).unwrap();
+        let times: Vec<f64> = (1..=10).map(|i| i as f64 / 10.0).collect();
+        match solve(&model, &FeNumerics::default(), &times) {
+            Ok(sol) => {
+                let f = footprint(&sol, &mesh, &surface);
+                prop_assert!(f.is_some(), "converged without touching the ground");
+                let f = f.unwrap();
+                // the hub's statics, to the 1e-9 Newton tolerance of the largest force
+                prop_assert!((f.load / load - 1.0).abs() < 1e-6, "ground {} vs load {load}", f.load);
+                prop_assert!(f.pressure.iter().all(|p| p.is_finite() && *p >= 0.0));
+            }
+            Err(FeError::NotConverged { history, .. }) => {
+                prop_assert!(history.iter().all(|r| !r.is_nan()));
+            }
+            Err(e) => prop_assert!(false, "unexpected error {e}"),
+        }
+    }
+}
