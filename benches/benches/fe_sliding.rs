@@ -28,9 +28,30 @@ fn bench(c: &mut Criterion) {
     });
 }
 
+/// The tire footprint behind `numerics.hysteresis.pressure: fe` (issue #7, no target): the
+/// canonical `hysteresis-footprint` scene's section at its full level (300 × (5 + 2) Q4,
+/// 20 ramp steps), inflated and loaded onto a flat ground.
+fn footprint(c: &mut Criterion) {
+    let set = skid_spec::scenes::canonical("hysteresis-footprint")
+        .expect("a canonical scene")
+        .expect("it resolves");
+    let scene = set.points[0].clone();
+    let material = scene
+        .tire
+        .as_ref()
+        .expect("the scene has a tire")
+        .rubber
+        .material()
+        .expect("the scene's inline rubber")
+        .clone();
+    c.bench_function("fe/footprint_lwst_300", |b| {
+        b.iter(|| skid_validation::fe_footprint::run(&scene, &material).expect("footprint"))
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = bench
+    targets = bench, footprint
 }
 criterion_main!(benches);

@@ -11,6 +11,11 @@ use crate::error::RunError;
 /// Targets from the issues, by criterion bench id (its directory name).
 pub const TARGETS: &[(&str, &str, &str)] = &[
     (
+        "fe_footprint_lwst_300",
+        "FE: tire footprint, 300 × (5 + 2) Q4 ring sector, inflated and loaded (24 psi, 1085 lbf over 80 mm), 20 steps",
+        "— (no target; feeds pressure: fe)",
+    ),
+    (
         "fe_sliding_2d_full_one_speed",
         "FE: 2-D periodic sliding run, 20 elements and 80 steps per pitch, 10 pitches, one speed",
         "< 30 s (#7)",
