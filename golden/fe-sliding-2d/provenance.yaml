@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: fe-sliding-2d
 tool_version: 0.1.0
-commit: d62fb62b9fdee38babf8af21dd5b605381f027df
+commit: 7c54b37c4fcb260c0f8715d05e1807c1974d4aa6
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless fe-sliding-2d
 seed: 1

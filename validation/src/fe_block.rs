@@ -176,16 +176,19 @@ fn top_motion(run: &FeBlockRun, u: &[f64], axis: usize) -> f64 {
     top.iter().map(|&n| u[n * dim + axis]).sum::<f64>() / top.len() as f64
 }
 
-/// One VTK XML UnstructuredGrid (ASCII): reference points, a `displacement` point vector
-/// (ParaView: Warp By Vector) and per-cell volume ratio, pressure and dissipated energy.
-fn vtu(
-    run: &FeBlockRun,
+/// One VTK XML UnstructuredGrid (ASCII) of `mesh`: reference points, a `displacement` point
+/// vector (ParaView: Warp By Vector) and, with element states, per-cell volume ratio (over
+/// the reference `volumes`), pressure and dissipated energy. Shared by the block and the
+/// sliding procedures.
+pub fn vtu(
+    mesh: &Mesh,
+    volumes: &[f64],
     u: &[f64],
     cells: Option<&[skid_solver::fe::element::ElementState]>,
 ) -> String {
     use std::fmt::Write;
-    let dim = run.mesh.dim();
-    let (n_pts, n_cells) = (run.mesh.nodes.len(), run.mesh.elements.len());
+    let dim = mesh.dim();
+    let (n_pts, n_cells) = (mesh.nodes.len(), mesh.elements.len());
     let (vtk_type, per) = if dim == 2 { (9, 4) } else { (12, 8) };
     let mut s = String::new();
     let _ = writeln!(s, "<?xml version=\"1.0\"?>");
@@ -201,7 +204,7 @@ fn vtu(
         s,
         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">"
     );
-    for x in &run.mesh.nodes {
+    for x in &mesh.nodes {
         let _ = writeln!(s, "{:e} {:e} {:e}", x[0], x[1], x[2]);
     }
     let _ = writeln!(s, "</DataArray></Points>");
@@ -217,7 +220,7 @@ fn vtu(
             (
                 "volume_ratio",
                 (0..n_cells)
-                    .map(|e| states[e].volume / run.volumes[e])
+                    .map(|e| states[e].volume / volumes[e])
                     .collect(),
             ),
             ("pressure_pa", states.iter().map(|st| st.pressure).collect()),
@@ -247,7 +250,7 @@ fn vtu(
         s,
         "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">"
     );
-    for c in &run.mesh.elements {
+    for c in &mesh.elements {
         let line: Vec<String> = c.iter().map(|n| n.to_string()).collect();
         let _ = writeln!(s, "{}", line.join(" "));
     }
@@ -281,7 +284,7 @@ pub fn files(run: &FeBlockRun, prefix: &str) -> Vec<(String, String)> {
     for (k, u) in run.history.iter().enumerate() {
         let name = format!("{prefix}fe_block_step_{:03}.vtu", k + 1);
         let cells = (k == last).then_some(run.solution.states.as_slice());
-        out.push((name.clone(), vtu(run, u, cells)));
+        out.push((name.clone(), vtu(&run.mesh, &run.volumes, u, cells)));
         pvd.push_str(&format!(
             "<DataSet timestep=\"{:e}\" file=\"{name}\"/>\n",
             run.solution.steps[k].time

@@ -36,6 +36,67 @@ pub struct SlidingPoint {
     /// §2.2.5's "with minus without viscoelasticity": (W_drive − W_drive,elastic) /
     /// (l_s F_N) over the same window, when `numerics.fe.elastic_reference` asks for it.
     pub mu_difference: Option<f64>,
+    /// The cell at the end of the run: for `fe_contact.csv` and the `.vtu` snapshot.
+    pub last: FinalState,
+}
+
+/// The sliding cell's mesh and final state, and its contact field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FinalState {
+    pub mesh: skid_solver::fe::Mesh,
+    /// Reference element volumes (m³; per plane-strain thickness in 2-D).
+    pub volumes: Vec<f64>,
+    pub u: Vec<f64>,
+    pub states: Vec<skid_solver::fe::element::ElementState>,
+    /// Per contact-face node (periodic copies folded onto their master): deformed x, y (m),
+    /// contact force (N; per metre in 2-D) and pressure (Pa) over the node's share of the
+    /// cell's plan area.
+    pub contact: Vec<[f64; 4]>,
+}
+
+/// The contact field of a solved cell: each contact node's force, a periodic copy's added to
+/// its master (the two are one material point), over the plan area per master node (the
+/// sliding meshes are uniform along the contact face).
+fn contact_field(
+    model: &Model,
+    sol: &skid_solver::fe::FeSolution,
+    nodes: &[usize],
+) -> Vec<[f64; 4]> {
+    let mesh = &model.problem.mesh;
+    let dim = mesh.dim();
+    let master = |n: usize| {
+        model
+            .problem
+            .periodic
+            .iter()
+            .find(|(s, _)| *s == n)
+            .map_or(n, |(_, m)| *m)
+    };
+    let mut force = vec![0.0; mesh.nodes.len()];
+    for (&n, c) in nodes.iter().zip(&sol.contact) {
+        force[master(n)] += c.1;
+    }
+    let masters: Vec<usize> = nodes.iter().copied().filter(|&n| master(n) == n).collect();
+    let (lo, hi) = mesh.bounds();
+    let plan = (hi[0] - lo[0])
+        * if dim == 3 {
+            hi[1] - lo[1]
+        } else {
+            mesh.thickness
+        };
+    let share = plan / masters.len().max(1) as f64;
+    masters
+        .iter()
+        .map(|&n| {
+            let at = |i: usize| mesh.nodes[n][i] + if i < dim { sol.u[n * dim + i] } else { 0.0 };
+            [
+                at(0),
+                if dim == 3 { at(1) } else { 0.0 },
+                force[n],
+                force[n] / share,
+            ]
+        })
+        .collect()
 }
 
 /// Rounding of the seal's waterline corner, in cap radii (skid's choice: the corner moves
@@ -132,9 +193,11 @@ fn cell_pavement(scene: &Scene, surface: &Surface) -> Result<CellPavement, Solve
     }
 }
 
-/// Elements across a 3-D random cell: the spacing along x kept across, ⌈n·L_y/L_x⌉.
+/// Elements across a 3-D random cell: the spacing along x kept across, ⌈n·L_y/L_x⌉ (less
+/// a 1e-9 slack: equal periods computed as samples × spacing can differ in the last bit,
+/// and 12.000000000000002 must stay 12).
 pub fn field_elements_across(along: usize, period: [f64; 2]) -> usize {
-    ((along as f64 * period[1] / period[0]).ceil() as usize).max(1)
+    ((along as f64 * period[1] / period[0] - 1e-9).ceil() as usize).max(1)
 }
 
 /// Run the sliding procedure at every scene speed (in parallel, results in speed order).
@@ -236,15 +299,22 @@ pub fn run(
                         message: "no whole pitch of sliding to average over, or the rubber lost contact with the lattice in it (caps narrower than the contact mesh: raise numerics.fe.elements_per_pitch)".into(),
                     }
                 })?;
-                Ok((fr, sol, contact.nodes.len()))
+                let state = FinalState {
+                    contact: contact_field(&model, &sol, &contact.nodes),
+                    volumes: model.geometry.iter().map(|g| g.volume).collect(),
+                    mesh: model.problem.mesh.clone(),
+                    u: sol.u.clone(),
+                    states: sol.states.clone(),
+                };
+                Ok((fr, sol, contact.nodes.len(), state))
             };
-            let (fr, sol, n_contact) = slide_with(&law)?;
+            let (fr, sol, n_contact, state) = slide_with(&law)?;
             // §2.2.5: the same run without viscoelastic properties; hysteresis is the
             // difference of the energy the drive puts in
             let mu_difference = if f.elastic_reference {
                 let mut elastic = law.clone();
                 elastic.branches.clear();
-                let (fe, _, _) = slide_with(&elastic)?;
+                let (fe, _, _, _) = slide_with(&elastic)?;
                 Some((fr.drive_work - fe.drive_work) / (fr.distance * fr.normal_force))
             } else {
                 None
@@ -259,7 +329,51 @@ pub fn run(
                 newton_iterations: sol.steps.iter().map(|s| s.iterations).sum(),
                 water_level: scene.water.as_ref().map(|w| w.depth),
                 mu_difference,
+                last: state,
             })
+        })
+        .collect()
+}
+
+/// `fe_contact.csv`: the contact field at the end of each speed's run (the issue's
+/// "contact-pressure field"), one row per contact-face node.
+pub fn contact_table(points: &[SlidingPoint]) -> Table {
+    let mut t = Table::new(
+        "fe_contact",
+        &[
+            "speed_m_s",
+            "x_mm",
+            "y_mm",
+            "contact_force_n",
+            "pressure_pa",
+        ],
+    );
+    for p in points {
+        for c in &p.last.contact {
+            t.push(vec![
+                p.speed.into(),
+                (c[0] * 1e3).into(),
+                (c[1] * 1e3).into(),
+                c[2].into(),
+                c[3].into(),
+            ]);
+        }
+    }
+    t
+}
+
+/// One `.vtu` snapshot per speed of the cell at the end of its run (displacements, and
+/// per-cell volume ratio, pressure and dissipated energy), named with `prefix`.
+pub fn files(points: &[SlidingPoint], prefix: &str) -> Vec<(String, String)> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let l = &p.last;
+            (
+                format!("{prefix}fe_sliding_speed_{:02}.vtu", k + 1),
+                crate::fe_block::vtu(&l.mesh, &l.volumes, &l.u, Some(&l.states)),
+            )
         })
         .collect()
 }

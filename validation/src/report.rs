@@ -325,6 +325,7 @@ pub fn point_tables(sc: Option<&skid_spec::Scene>, r: &PointResult) -> Vec<Table
     }
     if let Some(fe) = &r.fe_sliding {
         v.push(crate::fe_sliding::table(fe));
+        v.push(crate::fe_sliding::contact_table(fe));
     }
     if let (Some(sc), Some(w), Some(surface)) = (sc, &r.wet, &r.surface) {
         let mu: Option<Vec<f64>> = r
@@ -363,11 +364,18 @@ pub fn point_output(sc: &skid_spec::Scene, k: usize, r: &PointResult) -> PointOu
             .map(|u| json!({ "analysis": u.analysis.name(), "status": u.status, "message": u.message }))
             .collect(),
         profile_svg: if k == 0 { crate::output::profile_plot(r) } else { None },
-        files: r
-            .fe_block
-            .as_ref()
-            .map(|fe| crate::fe_block::files(fe, &if k == 0 { String::new() } else { format!("point_{k:03}_") }))
-            .unwrap_or_default(),
+        files: {
+            let prefix = if k == 0 { String::new() } else { format!("point_{k:03}_") };
+            let mut f = r
+                .fe_block
+                .as_ref()
+                .map(|fe| crate::fe_block::files(fe, &prefix))
+                .unwrap_or_default();
+            if let Some(s) = &r.fe_sliding {
+                f.extend(crate::fe_sliding::files(s, &prefix));
+            }
+            f
+        },
     }
 }
 

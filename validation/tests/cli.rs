@@ -938,4 +938,35 @@ fn fe_elastic_reference_difference_is_the_drive_friction() {
         rows += 1;
     }
     assert_eq!(rows, 2);
+    // The same run's contact field (fe_contact.csv, the contact-pressure field): at
+    // each speed the nodes carry the plate load, 24 psi over the 10 mm cell (per metre), and
+    // their pressures average to 24 psi (the mesh is uniform along the face); one .vtu
+    // snapshot per speed.
+    let mut r = csv::Reader::from_path(dir.path().join("o/fe-random-2d/fe_contact.csv")).unwrap();
+    let mut by_speed: std::collections::BTreeMap<String, (f64, f64, usize)> = Default::default();
+    for rec in r.records() {
+        let rec = rec.unwrap();
+        let e = by_speed.entry(rec[0].to_owned()).or_default();
+        e.0 += rec[3].parse::<f64>().unwrap();
+        e.1 += rec[4].parse::<f64>().unwrap();
+        e.2 += 1;
+    }
+    assert_eq!(by_speed.len(), 2);
+    let p = 24.0 * 6894.757293168361;
+    for (force, pressure, n) in by_speed.values() {
+        assert_eq!(
+            *n, 40,
+            "one row per contact-face node, periodic copies folded"
+        );
+        assert!((force / (p * 0.01) - 1.0).abs() < 1e-8, "total {force} N/m");
+        assert!((pressure / *n as f64 / p - 1.0).abs() < 1e-8);
+    }
+    for k in 1..=2 {
+        let vtu = dir
+            .path()
+            .join(format!("o/fe-random-2d/fe_sliding_speed_{k:02}.vtu"));
+        assert!(std::fs::read_to_string(vtu)
+            .unwrap()
+            .contains("<VTKFile type=\"UnstructuredGrid\""));
+    }
 }
