@@ -6,12 +6,12 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
-fn bench(c: &mut Criterion) {
-    let set = skid_spec::scenes::canonical("fe-sliding-2d")
+/// A canonical scene's first point and its inline rubber.
+fn scene_and_rubber(name: &str) -> (skid_spec::Scene, skid_solver::material::Material) {
+    let set = skid_spec::scenes::canonical(name)
         .expect("a canonical scene")
         .expect("it resolves");
-    let mut scene = set.points[0].clone();
-    scene.conditions.speeds.truncate(1);
+    let scene = set.points[0].clone();
     let material = scene
         .tire
         .as_ref()
@@ -20,6 +20,12 @@ fn bench(c: &mut Criterion) {
         .material()
         .expect("the scene's inline rubber")
         .clone();
+    (scene, material)
+}
+
+fn bench(c: &mut Criterion) {
+    let (mut scene, material) = scene_and_rubber("fe-sliding-2d");
+    scene.conditions.speeds.truncate(1);
     let surface = skid_solver::surface::generate(&scene.pavement.surface).expect("the lattice");
     c.bench_function("fe/sliding_2d_full_one_speed", |b| {
         b.iter(|| {
@@ -32,18 +38,7 @@ fn bench(c: &mut Criterion) {
 /// canonical `hysteresis-footprint` scene's section at its full level (300 × (5 + 2) Q4,
 /// 20 ramp steps), inflated and loaded onto a flat ground.
 fn footprint(c: &mut Criterion) {
-    let set = skid_spec::scenes::canonical("hysteresis-footprint")
-        .expect("a canonical scene")
-        .expect("it resolves");
-    let scene = set.points[0].clone();
-    let material = scene
-        .tire
-        .as_ref()
-        .expect("the scene has a tire")
-        .rubber
-        .material()
-        .expect("the scene's inline rubber")
-        .clone();
+    let (scene, material) = scene_and_rubber("hysteresis-footprint");
     c.bench_function("fe/footprint_lwst_300", |b| {
         b.iter(|| skid_validation::fe_footprint::run(&scene, &material).expect("footprint"))
     });
