@@ -13,10 +13,9 @@
 
 use super::constitutive::Law;
 use super::element::Volumetric;
-use super::mesh::{BlockParams, Mesh};
+use super::mesh::Mesh;
 use super::model::{Amplitude, Dirichlet, FeProblem};
 use super::newton::FeSolution;
-use super::shape::Kind;
 
 /// Largest membrane footprint length over the tire diameter, W/(p_i·B·2R), that a scene's
 /// sector model takes (skid's bound): above it the flattened belt would reach beyond ±53°
@@ -66,7 +65,6 @@ pub fn tire_section(
     speed: f64,
 ) -> Result<(FeProblem, Vec<usize>), crate::SolverError> {
     use super::contact::Contact;
-    use super::mesh::Layer;
     use super::model::{NodalLoad, PressureLoad, Tie};
     let [na, nt, nb] = p.elements;
     let valid = p.radius > p.tread + p.belt
@@ -84,34 +82,25 @@ pub fn tire_section(
             allowed: "radius > tread + belt > 0, 0 < half-angle < 90°, ≥ 2 elements around and ≥ 1 through each layer".into(),
         });
     }
-    // block in (angle, element rows), then mapped: rows 0..nt the tread, nt..nt+nb the belt
-    let mut mesh = Mesh::block(&BlockParams {
-        kind: Kind::Quad4,
-        size: [2.0 * p.half_angle, (nt + nb) as f64, 0.0],
-        divisions: [na, nt + nb, 1],
-        grading: 1.0,
-        layers: vec![
-            Layer {
-                height: nt as f64,
-                region: 0,
-            },
-            Layer {
-                height: nb as f64,
-                region: 1,
-            },
-        ],
-        thickness: 1.0,
-    })?;
-    for x in &mut mesh.nodes {
-        let row = x[1];
-        let depth = if row <= nt as f64 {
-            row * p.tread / nt as f64
-        } else {
-            p.tread + (row - nt as f64) * p.belt / nb as f64
-        };
-        let (phi, r) = (x[0] - p.half_angle, p.radius - depth);
-        *x = [r * phi.sin(), p.radius - r * phi.cos(), 0.0];
-    }
+    // node rows: the tread's nt from the surface, then the belt's nb
+    let depths: Vec<f64> = (0..=nt + nb)
+        .map(|row| {
+            if row <= nt {
+                row as f64 * p.tread / nt as f64
+            } else {
+                p.tread + (row - nt) as f64 * p.belt / nb as f64
+            }
+        })
+        .collect();
+    let regions: Vec<usize> = (0..nt + nb).map(|k| usize::from(k >= nt)).collect();
+    let mesh = Mesh::ring(
+        p.radius,
+        &depths,
+        &regions,
+        [-p.half_angle, p.half_angle],
+        na,
+        [0.0, p.radius],
+    )?;
     let nx = na + 1;
     let top = nt + nb;
     let id = |i: usize, j: usize| i + nx * j;

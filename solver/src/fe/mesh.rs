@@ -193,6 +193,54 @@ impl Mesh {
         })
     }
 
+    /// A plane-strain ring sector of Q4 elements (unit thickness): `around` elements over
+    /// the angles `angles` = [φ₀, φ₁] (rad, φ = 0 pointing down from `centre`), node rows at
+    /// the depths `depths` below the outer radius `outer` (increasing from 0: the outer face
+    /// is the contact face), element row k in region `regions[k]`. Node (i, j) — i around
+    /// from φ₀, j inwards — is node i + (around + 1)·j, at x = c_x + r sin φ,
+    /// y = c_y − r cos φ, r = outer − depth_j. A full ring (φ₁ − φ₀ = 2π) repeats its first
+    /// column at the end: tie the two with [`Mesh::periodic_pairs`].
+    pub fn ring(
+        outer: f64,
+        depths: &[f64],
+        regions: &[usize],
+        angles: [f64; 2],
+        around: usize,
+        centre: [f64; 2],
+    ) -> Result<Mesh, SolverError> {
+        let rows = depths.len().saturating_sub(1);
+        let valid = rows >= 1
+            && regions.len() == rows
+            && depths[0] == 0.0
+            && depths.windows(2).all(|w| w[1] > w[0])
+            && depths[rows] < outer
+            && angles[1] > angles[0]; // false on NaN
+        if !valid {
+            return Err(SolverError::OutOfRange {
+                parameter: "fe.mesh.ring",
+                value: outer,
+                allowed: "depths increasing from 0 to below the outer radius, a region per element row, φ₀ < φ₁".into(),
+            });
+        }
+        let mut mesh = Mesh::block(&BlockParams {
+            kind: Kind::Quad4,
+            size: [angles[1] - angles[0], rows as f64, 0.0],
+            divisions: [around, rows, 1],
+            grading: 1.0,
+            layers: Vec::new(),
+            thickness: 1.0,
+        })?;
+        for x in &mut mesh.nodes {
+            // the block's row coordinate is the row index (unit rows)
+            let (phi, r) = (angles[0] + x[0], outer - depths[x[1].round() as usize]);
+            *x = [centre[0] + r * phi.sin(), centre[1] - r * phi.cos(), 0.0];
+        }
+        for (e, region) in mesh.region.iter_mut().enumerate() {
+            *region = regions[e / around];
+        }
+        Ok(mesh)
+    }
+
     pub fn dim(&self) -> usize {
         self.kind.dim()
     }

@@ -717,46 +717,6 @@ pub fn wavy_halfspace_mu(
     (wavenumber * amplitude).powi(2) * e_star.im / (4.0 * pressure)
 }
 
-/// A plane-strain ring sector (Q4, unit thickness): `elements` = (around, through) over the
-/// angles `angles` = [φ₀, φ₁] (rad, φ = 0 pointing down from the centre) between the radii
-/// `inner` and `outer` (m), centred at `centre`; element heights graded ×`grading` from the
-/// outer face, with `layers` counted from the outer face inwards as [`Mesh::block`]'s from
-/// its contact face. Node (i, j) of the lattice — i around from φ₀, j inwards from the outer
-/// face — is node i + (n_around + 1)·j, at x = c_x + r sin φ, y = c_y − r cos φ: the outer
-/// face is the mesh's contact face (y grows inwards at the bottom). A full ring (φ₁ − φ₀ =
-/// 2π) repeats its first column at the end: tie the two with [`Mesh::periodic_pairs`].
-pub fn ring_mesh(
-    inner: f64,
-    outer: f64,
-    angles: [f64; 2],
-    elements: [usize; 2],
-    grading: f64,
-    layers: Vec<super::mesh::Layer>,
-    centre: [f64; 2],
-) -> Result<Mesh, crate::SolverError> {
-    let valid = inner > 0.0 && outer > inner && angles[1] > angles[0]; // false on NaN
-    if !valid {
-        return Err(crate::SolverError::OutOfRange {
-            parameter: "fe.ring",
-            value: inner,
-            allowed: "0 < inner < outer radius and φ₀ < φ₁".into(),
-        });
-    }
-    let mut mesh = Mesh::block(&BlockParams {
-        kind: Kind::Quad4,
-        size: [angles[1] - angles[0], outer - inner, 0.0],
-        divisions: [elements[0], elements[1], 1],
-        grading,
-        layers,
-        thickness: 1.0,
-    })?;
-    for x in &mut mesh.nodes {
-        let (phi, r) = (angles[0] + x[0], outer - x[1]);
-        *x = [centre[0] + r * phi.sin(), centre[1] - r * phi.cos(), 0.0];
-    }
-    Ok(mesh)
-}
-
 /// Lamé's thick cylinder (plane strain) as an FE problem: a full ring, radii `inner` and
 /// `outer`, `elements` = (around, through), periodic where it closes, under the follower
 /// pressure `pressure` (Pa) on its inner face, ramped over unit time. Rigid motions are held
@@ -780,15 +740,17 @@ pub fn lame_ring(
                 .into(),
         });
     }
-    let mesh = ring_mesh(
-        inner,
-        outer,
-        [-PI, PI],
-        elements,
-        1.0,
-        Vec::new(),
-        [0.0, 0.0],
-    )?;
+    if !(inner > 0.0 && outer > inner) {
+        return Err(crate::SolverError::OutOfRange {
+            parameter: "fe.ring",
+            value: inner,
+            allowed: "0 < inner < outer radius".into(),
+        });
+    }
+    let depths: Vec<f64> = (0..=nt)
+        .map(|j| (outer - inner) * j as f64 / nt as f64)
+        .collect();
+    let mesh = Mesh::ring(outer, &depths, &vec![0; nt], [-PI, PI], na, [0.0, 0.0])?;
     let nx = na + 1;
     let id = |i: usize, j: usize| i % na + nx * j;
     let periodic = mesh.periodic_pairs(false);
