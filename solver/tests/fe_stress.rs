@@ -129,7 +129,7 @@ proptest! {
         let mu = mu_mpa * 1e6;
         let tread = Law::hyperelastic(0.4 * mu, 0.1 * mu, 1000.0 * mu);
         let e = belt_gpa * 1e9;
-        let belt = Law::hyperelastic(0.25 * e / 1.3, 0.0, e / 1.2);
+        let belt = Law::neo_hookean(e, 0.3);
         let (problem, surface) = tire_section(tread, belt, &section, Obstacle::Flat, 0.0, 1.0).unwrap();
         let mesh = problem.mesh.clone();
         let model = Model::new(problem).unwrap();

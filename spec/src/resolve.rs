@@ -311,12 +311,14 @@ pub struct FeSettings {
     pub elastic_reference: bool,
 }
 
-/// FE sliding over a generated random profile (issue #7): the cell is one period of the
-/// profile (the FFT-generated surface is periodic with its length), so the mesh must see
-/// every surface sample — node-to-surface contact misses a summit narrower than an element —
-/// and the period is bounded so that the mesh is. Hemisphere lattices have their own pitch;
-/// 3-D random cells and 2-D fields are reported as not implemented by the runner.
-fn check_fe_profile_cell(
+/// FE sliding over a generated random pavement (issue #7): the cell is one period of the
+/// profile (2-D cell) or of the height field both ways (3-D cell) — the FFT-generated
+/// surface is periodic — so the mesh must see every surface sample along x (node-to-surface
+/// contact misses a summit narrower than an element) and the sample count is bounded so
+/// that the mesh is. Hemisphere lattices have their own pitch; a field in a 2-D cell or a
+/// profile in a 3-D cell is reported as unavailable by the runner, with the dimension it
+/// needs.
+fn check_fe_random_cell(
     surface: &skid_solver::surface::SurfaceParams,
     fe: &FeSettings,
 ) -> Result<(), SpecError> {
@@ -1151,7 +1153,7 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
             ));
         }
         if fe_sliding {
-            check_fe_profile_cell(&pavement.surface, &numerics.fe)?;
+            check_fe_random_cell(&pavement.surface, &numerics.fe)?;
         }
         if *a == Analysis::Hysteresis && numerics.hysteresis.pressure == "fe" {
             if let Some(t) = &tire {

@@ -60,12 +60,7 @@ pub fn run(scene: &Scene, m: &Material) -> Result<Footprint, SolverError> {
     let mut tread = Law::from_material(m, None)?;
     tread.branches.clear(); // quasi-static: the relaxed rubber
     tread.mullins = None;
-    let e = tire.belt_modulus;
-    let belt = Law::hyperelastic(
-        0.25 * e / (1.0 + BELT_POISSON),
-        0.0,
-        e / (3.0 * (1.0 - 2.0 * BELT_POISSON)),
-    );
+    let belt = Law::neo_hookean(tire.belt_modulus, BELT_POISSON);
     let (problem, surface) = tire_section(tread, belt, &s, Obstacle::Flat, 0.0, 1.0)?;
     let mesh = problem.mesh.clone();
     let model = Model::new(problem)?;

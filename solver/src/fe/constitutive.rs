@@ -97,6 +97,17 @@ impl Law {
         })
     }
 
+    /// A compressible neo-Hookean law (C01 = 0) of small-strain Young's modulus `youngs` (Pa)
+    /// and Poisson ratio `poisson`: $C_{10} = \mu/2$, $\mu = E/(2(1+\nu))$,
+    /// $K = E/(3(1-2\nu))$ — a stiff layer such as a tire belt.
+    pub fn neo_hookean(youngs: f64, poisson: f64) -> Law {
+        Law::hyperelastic(
+            0.25 * youngs / (1.0 + poisson),
+            0.0,
+            youngs / (3.0 * (1.0 - 2.0 * poisson)),
+        )
+    }
+
     /// A purely hyperelastic Mooney–Rivlin law.
     pub fn hyperelastic(c10: f64, c01: f64, bulk_modulus: f64) -> Law {
         Law {

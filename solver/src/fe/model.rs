@@ -163,12 +163,12 @@ impl Assembly {
 
 /// The contact state an assembly sees: the Uzawa multipliers (N, one per contact node)
 /// and the time that places the rigid surface; and the time of the external loads (that of
-/// `f_ext`), at whose amplitude follower pressures are applied (NaN: their full value).
+/// `f_ext`), at whose amplitude follower pressures are applied (`None`: their full value).
 #[derive(Debug, Clone, Copy)]
 pub struct ContactInput<'a> {
     pub multipliers: &'a [f64],
     pub time: f64,
-    pub load_time: f64,
+    pub load_time: Option<f64>,
 }
 
 /// Model: problem plus the precomputed numbering, geometry and sparsity pattern.
@@ -508,7 +508,7 @@ impl Model {
                 Some(ContactInput {
                     multipliers: &zeros,
                     time: 0.0,
-                    load_time: f64::NAN,
+                    load_time: None,
                 })
             }
             None => None,
@@ -517,8 +517,8 @@ impl Model {
     }
 
     /// [`Model::assemble`] with the contact state (multipliers and times). Pressure loads
-    /// take the amplitude at its `load_time`; without a contact state, or with a NaN load
-    /// time (plain [`Model::assemble`]), their full value.
+    /// take the amplitude at its `load_time`; without a contact state or a load time (plain
+    /// [`Model::assemble`]), their full value.
     #[allow(clippy::too_many_arguments)]
     pub fn assemble_with(
         &self,
@@ -646,10 +646,9 @@ impl Model {
             }
         }
         if !self.problem.pressure.is_empty() {
-            let amp = match contact {
-                Some(ci) if !ci.load_time.is_nan() => self.problem.amplitude.at(ci.load_time),
-                _ => 1.0,
-            };
+            let amp = contact
+                .and_then(|ci| ci.load_time)
+                .map_or(1.0, |t| self.problem.amplitude.at(t));
             a.pressure_force = vec![0.0; self.dofs.len()];
             let mut kept = self.pressure_kept.iter();
             for load in &self.problem.pressure {

@@ -361,7 +361,7 @@ pub fn solve_observed(
         Some(ContactInput {
             multipliers: &lambda,
             time: 0.0,
-            load_time: 0.0,
+            load_time: Some(0.0),
         }),
     )?;
     // The work integrals start at the undeformed, unloaded state, where equilibrium makes
@@ -516,7 +516,7 @@ fn step(
         Some(ContactInput {
             multipliers: &lambda,
             time: t,
-            load_time: t + h,
+            load_time: Some(t + h),
         }),
     )?;
     let rhs: Vec<f64> = a0
@@ -615,7 +615,7 @@ fn newton(
     let ci = ContactInput {
         multipliers: lambda,
         time,
-        load_time: time,
+        load_time: Some(time),
     };
     let mut a = model.assemble_with(&u, states, h, true, None, f_ext, Some(ci))?;
     for it in 1..=numerics.max_iterations {

@@ -901,12 +901,7 @@ fn footprint_run() -> Result<(f64, f64), String> {
     static RUN: OnceLock<Result<(f64, f64), String>> = OnceLock::new();
     RUN.get_or_init(|| {
         let tread = Law::hyperelastic(0.4e6, 0.1e6, 1e9);
-        let (e_b, nu_b) = (1e9, 0.3);
-        let belt = Law::hyperelastic(
-            0.25 * e_b / (1.0 + nu_b),
-            0.0,
-            e_b / (3.0 * (1.0 - 2.0 * nu_b)),
-        );
+        let belt = Law::neo_hookean(1e9, 0.3);
         let section = TireSection {
             radius: 0.35,
             tread: 0.01,
