@@ -719,11 +719,7 @@ fn cmd_converge(
         &format!("Convergence of {what} over {param}"),
         "h = 1/level",
         "|Q − Q_Richardson|",
-        &[crate::plot::Series {
-            name: what.into(),
-            points: pts,
-            markers: true,
-        }],
+        &[crate::plot::Series::markers(what, pts)],
         crate::plot::Scale::Log,
         crate::plot::Scale::Log,
     );

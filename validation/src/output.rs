@@ -19,18 +19,16 @@ fn hdc_plot(tables: &[Table]) -> Option<String> {
     let h = tables.iter().find(|t| t.name == "hdc")?;
     let l = h.column("lambda_mm");
     let c = h.column("c_z_mm2");
-    let mut series = vec![Series {
-        name: "measured C_z".into(),
-        points: l.iter().copied().zip(c.iter().copied()).collect(),
-        markers: true,
-    }];
+    let mut series = vec![Series::markers(
+        "measured C_z",
+        l.iter().copied().zip(c.iter().copied()).collect(),
+    )];
     let fit = h.column("c_z_fit_mm2");
     if !fit.is_empty() && fit.len() == l.len() {
-        series.push(Series {
-            name: "two-regime fit".into(),
-            points: l.iter().copied().zip(fit).collect(),
-            markers: false,
-        });
+        series.push(Series::line(
+            "two-regime fit",
+            l.iter().copied().zip(fit).collect(),
+        ));
     }
     Some(svg(
         "Height-difference correlation (eq. 2.24)",
@@ -58,11 +56,7 @@ pub fn profile_plot(r: &PointResult) -> Option<String> {
         "Pavement profile (first row, first 300 mm)",
         "x (mm)",
         "z (mm)",
-        &[Series {
-            name: "z".into(),
-            points: pts,
-            markers: false,
-        }],
+        &[Series::line("z", pts)],
         Scale::Linear,
         Scale::Linear,
     ))
@@ -112,11 +106,7 @@ pub fn render_outputs(
                 "Hysteresis friction against speed (eq. 2.29 over the patch)",
                 "speed (mph)",
                 "mu_H",
-                &[Series {
-                    name: "mu_H".into(),
-                    points: v.into_iter().zip(mu).collect(),
-                    markers: true,
-                }],
+                &[Series::markers("mu_H", v.into_iter().zip(mu).collect())],
                 Scale::Linear,
                 Scale::Linear,
             ),
@@ -131,11 +121,10 @@ pub fn render_outputs(
         let (lo, hi) = el
             .iter()
             .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-        let mut series = vec![Series {
-            name: "E''".into(),
-            points: w.iter().copied().zip(el.iter().copied()).collect(),
-            markers: false,
-        }];
+        let mut series = vec![Series::line(
+            "E''",
+            w.iter().copied().zip(el.iter().copied()).collect(),
+        )];
         let speeds = h.column("speed_m_s");
         for (k, (a, b)) in h
             .column("omega_min_rad_s")
@@ -144,11 +133,10 @@ pub fn render_outputs(
             .enumerate()
         {
             let name = format!("band at {:.0} mph", speeds[k] / skid_solver::units::MPH);
-            series.push(Series {
+            series.push(Series::line(
                 name,
-                points: vec![(*a, lo), (*a, hi), (b, hi), (b, lo)],
-                markers: false,
-            });
+                vec![(*a, lo), (*a, hi), (b, hi), (b, lo)],
+            ));
         }
         files.push((
             "loss_modulus.svg".to_owned(),

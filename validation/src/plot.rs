@@ -10,6 +10,50 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Draw markers instead of a line.
     pub markers: bool,
+    /// Half-widths of vertical error bars, one per point (empty: no bars), in y units.
+    pub errors: Vec<f64>,
+}
+
+impl Series {
+    /// Markers at the points, no error bars.
+    pub fn markers(name: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            name: name.into(),
+            points,
+            markers: true,
+            errors: Vec::new(),
+        }
+    }
+
+    /// A line through the points.
+    pub fn line(name: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            markers: false,
+            ..Series::markers(name, points)
+        }
+    }
+
+    /// The same series with vertical error bars of half-width `errors[i]` at point i.
+    pub fn with_errors(self, errors: Vec<f64>) -> Series {
+        Series { errors, ..self }
+    }
+
+    /// The ends of the drawn error bars (finite, positive half-widths only).
+    fn bars(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.points
+            .iter()
+            .zip(&self.errors)
+            .filter(|(p, e)| p.0.is_finite() && p.1.is_finite() && e.is_finite() && **e > 0.0)
+            .map(|(p, e)| (p.0, p.1 - e, p.1 + e))
+    }
+
+    /// Everything drawn: the points and both ends of every error bar.
+    fn extent(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.points
+            .iter()
+            .copied()
+            .chain(self.bars().flat_map(|(x, lo, hi)| [(x, lo), (x, hi)]))
+    }
 }
 
 /// Axis scaling.
@@ -29,7 +73,20 @@ fn range(v: impl Iterator<Item = f64>, scale: Scale) -> (f64, f64) {
         return (0.0, 1.0);
     }
     match scale {
-        Scale::Log => (lo / 1.2, hi * 1.2),
+        // Whole decades when the data span fewer than two powers of ten: plotters labels a
+        // log axis at powers of ten only, so a flat HDC (Fig. 2.8) had no y labels at all.
+        Scale::Log => {
+            let (a, b) = (lo / 1.2, hi * 1.2);
+            let decades = (b.log10().floor() - a.log10().ceil()) as i32 + 1;
+            if decades >= 2 {
+                (a, b)
+            } else {
+                // exact powers of ten (10^e by parsing, not powf), two decades at least
+                let pow = |e: f64| format!("1e{}", e as i32).parse::<f64>().unwrap_or(1.0);
+                let (lo_e, hi_e) = (a.log10().floor(), b.log10().ceil());
+                (pow(lo_e.min(hi_e - 2.0)), pow(hi_e))
+            }
+        }
         Scale::Linear => {
             let pad = if hi > lo {
                 0.05 * (hi - lo)
@@ -50,43 +107,67 @@ const COLORS: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
-/// The corner of the plot whose box (the outer 35 % of the width, 25 % of the height) holds
-/// the fewest data points, for the legend — a fixed corner hid the first point of a falling
-/// curve (Fig. 3.13a). Ties keep the order upper left, upper right, lower right, lower left.
-fn legend_corner(
+/// Plot area of the 720 × 480 px canvas (margins, label areas and caption taken off), px.
+const PLOT_PX: (f64, f64) = (626.0, 384.0);
+
+/// The legend's box as fractions of the plot area: plotters draws one ≈ 19 px row per series
+/// in a 12 px font (≈ 7 px a character) after a 40 px sample, 10 px from the corner.
+fn legend_box(series: &[Series]) -> (f64, f64) {
+    let chars = series
+        .iter()
+        .map(|s| s.name.chars().count())
+        .max()
+        .unwrap_or(0);
+    let w = 40.0 + 7.0 * chars as f64 + 10.0;
+    let h = 8.0 + 19.0 * series.len() as f64 + 10.0;
+    ((w / PLOT_PX.0).min(1.0), (h / PLOT_PX.1).min(0.9))
+}
+
+/// Where the legend goes and the y range that leaves room for it: the corner (upper left,
+/// upper right, lower right, lower left, in that order of preference) whose legend box holds
+/// no drawn point — a fixed corner hid the first point of a falling curve (Fig. 3.13a). When
+/// every corner holds data (a sweep's series spanning the whole x range at both ends of y:
+/// Figs. 3.14–3.18 hid a point behind the legend), the y range grows upward until the
+/// legend's band above the data is empty, and the legend goes to the upper right.
+fn legend_layout(
     series: &[Series],
     (x0, x1, xs): (f64, f64, Scale),
     (y0, y1, ys): (f64, f64, Scale),
-) -> SeriesLabelPosition {
+) -> (SeriesLabelPosition, f64) {
     let unit = |v: f64, lo: f64, hi: f64, s: Scale| match s {
         Scale::Log => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
         Scale::Linear => (v - lo) / (hi - lo),
     };
     let pts: Vec<(f64, f64)> = series
         .iter()
-        .flat_map(|s| s.points.iter())
+        .flat_map(|s| s.extent())
         .filter(|p| p.0.is_finite() && p.1.is_finite())
         .map(|p| (unit(p.0, x0, x1, xs), unit(p.1, y0, y1, ys)))
         .collect();
+    let (bw, bh) = legend_box(series);
     let corners = [
         (SeriesLabelPosition::UpperLeft, false, true),
         (SeriesLabelPosition::UpperRight, true, true),
         (SeriesLabelPosition::LowerRight, true, false),
         (SeriesLabelPosition::LowerLeft, false, false),
     ];
-    let count = |right: bool, upper: bool| {
-        pts.iter()
-            .filter(|(u, v)| {
-                (if right { *u >= 0.65 } else { *u <= 0.35 })
-                    && (if upper { *v >= 0.75 } else { *v <= 0.25 })
-            })
-            .count()
+    let free = |right: bool, upper: bool| {
+        !pts.iter().any(|(u, v)| {
+            (if right { *u >= 1.0 - bw } else { *u <= bw })
+                && (if upper { *v >= 1.0 - bh } else { *v <= bh })
+        })
     };
-    corners
-        .into_iter()
-        .min_by_key(|&(_, right, upper)| count(right, upper))
-        .map(|(pos, _, _)| pos)
-        .expect("four corners")
+    if let Some((pos, _, _)) = corners.into_iter().find(|&(_, r, u)| free(r, u)) {
+        return (pos, y1);
+    }
+    // the data's top at its fraction of the range; the new top puts it 1 − bh up
+    let top = pts.iter().map(|p| p.1).fold(0.0f64, f64::max);
+    let grow = 1.02 * top / (1.0 - bh); // 2 % clear of the legend's lower edge
+    let y1 = match ys {
+        Scale::Linear => y0 + (y1 - y0) * grow,
+        Scale::Log => (y0.ln() + (y1.ln() - y0.ln()) * grow).exp(),
+    };
+    (SeriesLabelPosition::UpperRight, y1)
 }
 
 /// Render a plot to SVG text.
@@ -102,8 +183,9 @@ pub fn svg(
     {
         let root = SVGBackend::with_string(&mut out, (720, 480)).into_drawing_area();
         root.fill(&WHITE).ok();
-        let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)), xs);
-        let (y0, y1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)), ys);
+        let (x0, x1) = range(series.iter().flat_map(|s| s.extent().map(|p| p.0)), xs);
+        let (y0, y1) = range(series.iter().flat_map(|s| s.extent().map(|p| p.1)), ys);
+        let (pos, y1) = legend_layout(series, (x0, x1, xs), (y0, y1, ys));
         let mut b = ChartBuilder::on(&root);
         b.caption(title, ("sans-serif", 18))
             .margin(12)
@@ -126,6 +208,14 @@ pub fn svg(
                         .copied()
                         .filter(|p| p.0.is_finite() && p.1.is_finite())
                         .collect();
+                    for (x, lo, hi) in s.bars().filter(|b| ys == Scale::Linear || b.1 > 0.0) {
+                        chart
+                            .draw_series(std::iter::once(PathElement::new(
+                                vec![(x, lo), (x, hi)],
+                                c.stroke_width(1),
+                            )))
+                            .ok();
+                    }
                     if s.markers {
                         chart
                             .draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))
@@ -145,7 +235,6 @@ pub fn svg(
                             .ok();
                     }
                 }
-                let pos = legend_corner(series, (x0, x1, xs), (y0, y1, ys));
                 chart
                     .configure_series_labels()
                     .position(pos)
@@ -180,22 +269,39 @@ mod tests {
 
     /// The legend avoids the data: a falling curve starts in the upper left, so the legend
     /// goes to the upper right; a rising one keeps the upper left; a curve filling both upper
-    /// corners sends it down.
+    /// corners sends it down; and when every corner holds a point (a sweep's three series at
+    /// both ends of x, Fig. 3.14) the y range grows until no drawn point is inside the
+    /// legend's box — checked against the box itself, so a layout that still hides a point
+    /// fails.
     #[test]
-    fn legend_takes_the_emptiest_corner() {
-        let series = |points: Vec<(f64, f64)>| {
-            vec![Series {
-                name: "s".into(),
-                points,
-                markers: true,
-            }]
+    fn legend_never_covers_a_point() {
+        let layout = |s: Vec<Series>| {
+            let x = range(
+                s.iter().flat_map(|s| s.extent().map(|p| p.0)),
+                Scale::Linear,
+            );
+            let y = range(
+                s.iter().flat_map(|s| s.extent().map(|p| p.1)),
+                Scale::Linear,
+            );
+            let (pos, y1) = legend_layout(&s, (x.0, x.1, Scale::Linear), (y.0, y.1, Scale::Linear));
+            // no point of any series inside the legend box on the final axes
+            let (bw, bh) = legend_box(&s);
+            let (right, upper) = match pos {
+                SeriesLabelPosition::UpperLeft => (false, true),
+                SeriesLabelPosition::UpperRight => (true, true),
+                SeriesLabelPosition::LowerRight => (true, false),
+                _ => (false, false),
+            };
+            for p in s.iter().flat_map(|s| s.extent()) {
+                let (u, v) = ((p.0 - x.0) / (x.1 - x.0), (p.1 - y.0) / (y1 - y.0));
+                let in_x = if right { u >= 1.0 - bw } else { u <= bw };
+                let in_y = if upper { v >= 1.0 - bh } else { v <= bh };
+                assert!(!(in_x && in_y), "{p:?} under the legend at {pos:?}");
+            }
+            (pos, y1 > y.1)
         };
-        let corner = |pts: Vec<(f64, f64)>| {
-            let s = series(pts);
-            let x = range(s[0].points.iter().map(|p| p.0), Scale::Linear);
-            let y = range(s[0].points.iter().map(|p| p.1), Scale::Linear);
-            legend_corner(&s, (x.0, x.1, Scale::Linear), (y.0, y.1, Scale::Linear))
-        };
+        let one = |pts: Vec<(f64, f64)>| vec![Series::markers("s", pts)];
         let falling: Vec<(f64, f64)> = (0..10).map(|i| (i as f64, 10.0 - i as f64)).collect();
         let rising: Vec<(f64, f64)> = (0..10).map(|i| (i as f64, i as f64)).collect();
         let arch = vec![
@@ -205,9 +311,66 @@ mod tests {
             (9.0, 10.0),
             (10.0, 10.0),
         ];
-        assert!(matches!(corner(falling), SeriesLabelPosition::UpperRight));
-        assert!(matches!(corner(rising), SeriesLabelPosition::UpperLeft));
-        assert!(matches!(corner(arch), SeriesLabelPosition::LowerRight));
+        assert!(matches!(
+            layout(one(falling)),
+            (SeriesLabelPosition::UpperRight, false)
+        ));
+        assert!(matches!(
+            layout(one(rising)),
+            (SeriesLabelPosition::UpperLeft, false)
+        ));
+        assert!(matches!(
+            layout(one(arch)),
+            (SeriesLabelPosition::LowerRight, false)
+        ));
+        // Fig. 3.14's shape: total and viscous drag flat near 21 N, pressure drag near 0
+        let xs = [1.0, 3.0, 6.0, 10.5];
+        let sweep = vec![
+            Series::markers("total", xs.iter().map(|&x| (x, 21.3)).collect()),
+            Series::markers("viscous", xs.iter().map(|&x| (x, 21.2)).collect()),
+            Series::markers("pressure", xs.iter().map(|&x| (x, 0.04)).collect()),
+        ];
+        assert!(matches!(
+            layout(sweep),
+            (SeriesLabelPosition::UpperRight, true)
+        ));
+    }
+
+    /// A log axis holding fewer than two powers of ten widens to at least two whole decades (plotters labels
+    /// powers of ten only: Fig. 2.8's flat C_z had an unlabelled y axis); a wider one keeps
+    /// its 1.2× margins.
+    #[test]
+    fn narrow_log_axes_get_whole_decades() {
+        let (lo, hi) = range([0.045, 0.06].into_iter(), Scale::Log);
+        assert_eq!((lo, hi), (0.001, 0.1));
+        let (lo, hi) = range([0.03, 0.5].into_iter(), Scale::Log);
+        assert_eq!((lo, hi), (0.01, 1.0));
+        let (lo, hi) = range([0.5, 250.0].into_iter(), Scale::Log);
+        assert!((lo - 0.5 / 1.2).abs() < 1e-15 && (hi - 300.0).abs() < 1e-12);
+    }
+
+    /// Error bars are drawn and the axes include their ends.
+    #[test]
+    fn error_bars_widen_the_range_and_are_drawn() {
+        let s = Series::markers("d", vec![(1.0, 10.0), (2.0, 11.0)]).with_errors(vec![3.0, 0.0]);
+        let (lo, hi) = range(s.extent().map(|p| p.1), Scale::Linear);
+        assert!(lo < 7.0 && hi > 13.0, "({lo}, {hi})");
+        let plain = svg(
+            "t",
+            "x",
+            "y",
+            &[Series::markers("d", s.points.clone())],
+            Scale::Linear,
+            Scale::Linear,
+        );
+        let barred = svg("t", "x", "y", &[s], Scale::Linear, Scale::Linear);
+        // bars are 1 px polylines in the series colour (grid lines are grey, curves 2 px):
+        // one for the first point, none for the second (half-width 0)
+        let bars = |t: &str| {
+            t.matches(r##"<polyline fill="none" opacity="1" stroke="#1F77B4" stroke-width="1""##)
+                .count()
+        };
+        assert_eq!((bars(&plain), bars(&barred)), (0, 1));
     }
 
     #[test]
@@ -216,11 +379,10 @@ mod tests {
             "HDC",
             "lambda (mm)",
             "C_z (mm^2)",
-            &[Series {
-                name: "data".into(),
-                points: vec![(0.1, 1e-3), (1.0, 1e-2), (10.0, 0.05)],
-                markers: true,
-            }],
+            &[Series::markers(
+                "data",
+                vec![(0.1, 1e-3), (1.0, 1e-2), (10.0, 0.05)],
+            )],
             Scale::Log,
             Scale::Log,
         );

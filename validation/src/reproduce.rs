@@ -284,24 +284,20 @@ fn fig_3_5(level: Level) -> Result<Produced, RunError> {
         "x from the inlet (mm)",
         "pressure (kPa)",
         &[
-            Series {
-                name: "skid (Reynolds, eq. 3.10)".into(),
-                points: t
-                    .column("x_mm")
+            Series::markers(
+                "skid (Reynolds, eq. 3.10)",
+                t.column("x_mm")
                     .into_iter()
                     .zip(t.column("pressure_kpa"))
                     .collect(),
-                markers: true,
-            },
-            Series {
-                name: "closed form".into(),
-                points: t
-                    .column("x_mm")
+            ),
+            Series::line(
+                "closed form",
+                t.column("x_mm")
                     .into_iter()
                     .zip(t.column("closed_form_kpa"))
                     .collect(),
-                markers: false,
-            },
+            ),
         ],
         Scale::Linear,
         Scale::Linear,
@@ -365,6 +361,7 @@ fn fig_wet_drag(
         pressure: Vec::new(),
         lift: Vec::new(),
     };
+    let mut total_se = Vec::new();
     let mut rows = 0;
     for (pt, res) in set.points.iter().zip(&r) {
         let wet = res
@@ -379,6 +376,7 @@ fn fig_wet_drag(
             worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
             if let Some(f) = f {
                 c.total.push((x, f.total_drag()));
+                total_se.push(w.drag_std_error.unwrap_or(0.0));
                 c.viscous.push((x, f.viscous_drag));
                 c.pressure.push((x, f.pressure_drag));
                 c.lift.push((x, f.lift));
@@ -406,21 +404,9 @@ fn fig_wet_drag(
         x_label,
         "drag (N)",
         &[
-            Series {
-                name: "total".into(),
-                points: c.total,
-                markers: true,
-            },
-            Series {
-                name: "viscous".into(),
-                points: c.viscous,
-                markers: true,
-            },
-            Series {
-                name: "pressure".into(),
-                points: c.pressure,
-                markers: true,
-            },
+            Series::markers("total ± batch-means s.e.", c.total).with_errors(total_se),
+            Series::markers("viscous", c.viscous),
+            Series::markers("pressure", c.pressure),
         ],
         Scale::Linear,
         Scale::Linear,
@@ -727,11 +713,7 @@ fn fig_pressure_field(f: &SmoothFilm, transient: bool) -> Produced {
             peak = peak.max(p);
             t.push(vec![x.into(), (y * 1e3).into(), p.into()]);
         }
-        series.push(Series {
-            name: format!("y = {name}"),
-            points: pts,
-            markers: false,
-        });
+        series.push(Series::line(format!("y = {name}"), pts));
     }
     let lift = skid_solver::wet::forces::tire_forces(&f.film, state, &vec![0.0; f.film.len()]).lift;
     let svg = svg(
@@ -778,18 +760,7 @@ fn fig_3_8(f: &SmoothFilm) -> Produced {
         "Fig. 3.8: centreline film pressure, steady and transient, 65 mph",
         "x (mm, + = towards the outlet)",
         "film pressure (kPa)",
-        &[
-            Series {
-                name: "steady".into(),
-                points: st,
-                markers: false,
-            },
-            Series {
-                name: "transient".into(),
-                points: tr,
-                markers: true,
-            },
-        ],
+        &[Series::line("steady", st), Series::markers("transient", tr)],
         Scale::Linear,
         Scale::Linear,
     );
@@ -855,11 +826,7 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
         for &(x, p) in &pts {
             t.push(vec![rounded(mph).into(), x.into(), p.into()]);
         }
-        series.push(Series {
-            name: format!("{mph:.0} mph"),
-            points: pts,
-            markers: false,
-        });
+        series.push(Series::line(format!("{mph:.0} mph"), pts));
     }
     let load = set.base.tire.as_ref().map_or(0.0, |t| t.load);
     let svg = svg(
@@ -934,7 +901,7 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
         &[x_column, "total_drag_n", "total_drag_se_n", "converged"],
     );
     let t0 = Instant::now();
-    let mut curve = Vec::new();
+    let (mut curve, mut curve_se) = (Vec::new(), Vec::new());
     for &(grid, steps) in &ladder {
         let mut sc = base.clone();
         sc.numerics.wet.grid = grid;
@@ -949,6 +916,7 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
         let drag = w.forces.map(|f| f.total_drag());
         if let Some(d) = drag {
             curve.push((x as f64, d));
+            curve_se.push(w.drag_std_error.unwrap_or(0.0));
         }
         t.push(vec![
             x.into(),
@@ -999,11 +967,7 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
         &format!("Fig. {id}: total drag, 30 mph, 25 psi, 80 mm, 0.1 mm roughness"),
         x_label,
         "total drag (N)",
-        &[Series {
-            name: "total drag".into(),
-            points: curve,
-            markers: true,
-        }],
+        &[Series::markers("total drag ± batch-means s.e.", curve).with_errors(curve_se)],
         Scale::Linear,
         Scale::Linear,
     );
@@ -1035,15 +999,13 @@ fn fig_2_8(level: Level) -> Result<Produced, RunError> {
         "Fig. 2.8 stand-in: HDC of the generated MTD 0.40 mm surface (not the field profile)",
         "lambda (mm)",
         "C_z (mm^2)",
-        &[Series {
-            name: "C_z, generated surface".into(),
-            points: t
-                .column("lambda_mm")
+        &[Series::markers(
+            "C_z, generated surface",
+            t.column("lambda_mm")
                 .into_iter()
                 .zip(t.column("c_z_mm2"))
                 .collect(),
-            markers: true,
-        }],
+        )],
         Scale::Log,
         Scale::Log,
     );
