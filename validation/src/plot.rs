@@ -107,6 +107,39 @@ const COLORS: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// A tick label with as many digits as the axis needs to tell its ticks apart: decimals
+/// from a tenth of the span on a linear axis (a μ_H axis over 2.9994e-5–3.0006e-5 had seven
+/// labels reading "0.00003"), scientific notation outside 1e-3–1e5; log axes (ticks at powers
+/// of ten) print the value with trailing zeros trimmed.
+fn tick_label(v: f64, (lo, hi, scale): (f64, f64, Scale)) -> String {
+    let mag = lo.abs().max(hi.abs());
+    let trimmed = |t: String| {
+        if t.contains('.') && !t.contains('e') {
+            t.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            t
+        }
+    };
+    if scale == Scale::Log {
+        return if (1e-3..1e5).contains(&v.abs()) {
+            trimmed(format!("{v:.6}"))
+        } else {
+            format!("{v:e}")
+        };
+    }
+    let step = (hi - lo).abs() / 10.0;
+    if !(step > 0.0 && step.is_finite()) {
+        return format!("{v}");
+    }
+    if (1e-3..1e5).contains(&mag) {
+        let decimals = (-step.log10()).ceil().clamp(0.0, 12.0) as usize;
+        format!("{v:.decimals$}")
+    } else {
+        let digits = (mag / step).log10().ceil().clamp(1.0, 12.0) as usize;
+        format!("{v:.digits$e}")
+    }
+}
+
 /// Plot area of the 720 × 480 px canvas (margins, label areas and caption taken off), px.
 const PLOT_PX: (f64, f64) = (626.0, 384.0);
 
@@ -198,6 +231,8 @@ pub fn svg(
                     .configure_mesh()
                     .x_desc(x_label)
                     .y_desc(y_label)
+                    .x_label_formatter(&|v: &f64| tick_label(*v, (x0, x1, xs)))
+                    .y_label_formatter(&|v: &f64| tick_label(*v, (y0, y1, ys)))
                     .draw()
                     .ok();
                 for (i, s) in series.iter().enumerate() {
@@ -347,6 +382,25 @@ mod tests {
         assert_eq!((lo, hi), (0.01, 1.0));
         let (lo, hi) = range([0.5, 250.0].into_iter(), Scale::Log);
         assert!((lo - 0.5 / 1.2).abs() < 1e-15 && (hi - 300.0).abs() < 1e-12);
+    }
+
+    /// Tick labels tell neighbouring ticks apart: a narrow μ_H axis (ticks 2e-9 apart near
+    /// 3e-5) gets distinct scientific labels, a speed axis in steps of 2 mph integers, a
+    /// 0.05-step axis two decimals, a log axis its powers of ten.
+    #[test]
+    fn tick_labels_tell_ticks_apart() {
+        let narrow = (2.9994e-5, 3.0006e-5, Scale::Linear);
+        let labels: Vec<String> = (0..7)
+            .map(|i| tick_label(2.9994e-5 + 2e-9 * i as f64, narrow))
+            .collect();
+        let mut unique = labels.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), labels.len(), "{labels:?}");
+        assert_eq!(tick_label(32.0, (29.0, 51.0, Scale::Linear)), "32");
+        assert_eq!(tick_label(0.25, (0.08, 0.52, Scale::Linear)), "0.25");
+        assert_eq!(tick_label(0.01, (0.001, 0.1, Scale::Log)), "0.01");
+        assert_eq!(tick_label(1e-6, (1e-7, 1e-5, Scale::Log)), "1e-6");
     }
 
     /// Error bars are drawn and the axes include their ends.
