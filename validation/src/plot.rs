@@ -298,6 +298,192 @@ pub fn svg(
     out
 }
 
+/// One panel of a [`heat_maps`] figure: a nodal field on a tensor grid.
+#[derive(Debug, Clone)]
+pub struct Field<'a> {
+    pub title: String,
+    /// Colour-bar label, with the unit.
+    pub unit: String,
+    /// Node values, x fastest (`xs.len() × ys.len()`); non-finite values are left blank.
+    pub values: &'a [f64],
+    /// Colour by log10 of the value (positive values only), e.g. a film thickness over
+    /// four decades.
+    pub log: bool,
+}
+
+/// Viridis' five anchor colours (matplotlib's perceptually uniform sequential map, as
+/// published by van der Walt & Smith 2015), linearly interpolated.
+fn viridis(t: f64) -> RGBColor {
+    const ANCHORS: [(u8, u8, u8); 5] = [
+        (0x44, 0x01, 0x54),
+        (0x3b, 0x52, 0x8b),
+        (0x21, 0x91, 0x8c),
+        (0x5e, 0xc9, 0x62),
+        (0xfd, 0xe7, 0x25),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let u = t * (ANCHORS.len() - 1) as f64;
+    let i = (u.floor() as usize).min(ANCHORS.len() - 2);
+    let f = u - i as f64;
+    let mix = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (ANCHORS[i], ANCHORS[i + 1]);
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Cell edges around nodes at `c` (sorted): midpoints between nodes, half a spacing beyond
+/// the end nodes.
+fn cell_edges(c: &[f64]) -> Vec<f64> {
+    match c {
+        [] => Vec::new(),
+        [x] => vec![x - 0.5, x + 0.5],
+        _ => {
+            let n = c.len();
+            let mut e = Vec::with_capacity(n + 1);
+            e.push(c[0] - 0.5 * (c[1] - c[0]));
+            e.extend(c.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            e.push(c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]));
+            e
+        }
+    }
+}
+
+/// Colour range of a panel: (lo, hi) of the finite values (log10 of the positive ones when
+/// `log`), widened by one unit when flat.
+fn colour_range(f: &Field) -> (f64, f64) {
+    let v = f.values.iter().filter_map(|&v| {
+        let c = if f.log {
+            (v > 0.0).then(|| v.log10())
+        } else {
+            Some(v)
+        };
+        c.filter(|c| c.is_finite())
+    });
+    let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !lo.is_finite() {
+        (0.0, 1.0)
+    } else if hi > lo {
+        (lo, hi)
+    } else {
+        (lo - 0.5, hi + 0.5)
+    }
+}
+
+/// Heat maps of nodal fields on one grid (x along, y across), stacked vertically, each with
+/// its colour bar: the wet film's pressure, contact pressure and thickness over the patch
+/// (issue #5's pressure-field plot). One filled rectangle per node over its control volume.
+pub fn heat_maps(
+    title: &str,
+    xs: &[f64],
+    ys: &[f64],
+    x_label: &str,
+    y_label: &str,
+    fields: &[Field],
+) -> String {
+    let mut out = String::new();
+    {
+        let panel_h = 300u32;
+        let root = SVGBackend::with_string(&mut out, (720, 40 + panel_h * fields.len() as u32))
+            .into_drawing_area();
+        root.fill(&WHITE).ok();
+        let (head, body) = root.split_vertically(40);
+        head.titled(title, ("sans-serif", 18)).ok();
+        let (ex, ey) = (cell_edges(xs), cell_edges(ys));
+        let x_range = (
+            ex.first().copied().unwrap_or(0.0),
+            ex.last().copied().unwrap_or(1.0),
+        );
+        let y_range = (
+            ey.first().copied().unwrap_or(0.0),
+            ey.last().copied().unwrap_or(1.0),
+        );
+        for (panel, f) in body
+            .split_evenly((fields.len().max(1), 1))
+            .iter()
+            .zip(fields)
+        {
+            let (map_area, bar_area) = panel.split_horizontally(590);
+            let (lo, hi) = colour_range(f);
+            let colour_of = |v: f64| {
+                let c = if f.log { v.log10() } else { v };
+                viridis((c - lo) / (hi - lo))
+            };
+            let mut chart = ChartBuilder::on(&map_area)
+                .caption(&f.title, ("sans-serif", 14))
+                .margin(8)
+                .x_label_area_size(36)
+                .y_label_area_size(56)
+                .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
+                .expect("ranges");
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_desc(x_label)
+                .y_desc(y_label)
+                .x_label_formatter(&|v: &f64| tick_label(*v, (x_range.0, x_range.1, Scale::Linear)))
+                .y_label_formatter(&|v: &f64| tick_label(*v, (y_range.0, y_range.1, Scale::Linear)))
+                .draw()
+                .ok();
+            let nx = xs.len();
+            let cells = (0..f.values.len().min(nx * ys.len())).filter_map(|k| {
+                let v = f.values[k];
+                let shown = v.is_finite() && (!f.log || v > 0.0);
+                let (i, j) = (k % nx, k / nx);
+                shown.then(|| {
+                    Rectangle::new(
+                        [(ex[i], ey[j]), (ex[i + 1], ey[j + 1])],
+                        colour_of(v).filled(),
+                    )
+                })
+            });
+            chart.draw_series(cells).ok();
+            // the colour bar: 64 bands over the colour range, labelled in the field's unit
+            let mut bar = ChartBuilder::on(&bar_area)
+                .margin_top(30)
+                .margin_bottom(44)
+                .margin_right(8)
+                .y_label_area_size(70)
+                .build_cartesian_2d(0.0..1.0, lo..hi)
+                .expect("ranges");
+            let log = f.log;
+            bar.configure_mesh()
+                .disable_mesh()
+                .disable_x_axis()
+                .y_desc(&f.unit)
+                .y_label_style(("sans-serif", 12))
+                .axis_desc_style(("sans-serif", 12))
+                .y_label_formatter(&|v: &f64| {
+                    if log {
+                        tick_label(
+                            10f64.powf(*v),
+                            (10f64.powf(lo), 10f64.powf(hi), Scale::Linear),
+                        )
+                    } else {
+                        tick_label(*v, (lo, hi, Scale::Linear))
+                    }
+                })
+                .draw()
+                .ok();
+            let bands = 64;
+            bar.draw_series((0..bands).map(|b| {
+                let (a, c) = (b as f64 / bands as f64, (b + 1) as f64 / bands as f64);
+                Rectangle::new(
+                    [(0.0, lo + a * (hi - lo)), (1.0, lo + c * (hi - lo))],
+                    viridis(0.5 * (a + c)).filled(),
+                )
+            }))
+            .ok();
+        }
+        root.present().ok();
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -425,6 +611,49 @@ mod tests {
                 .count()
         };
         assert_eq!((bars(&plain), bars(&barred)), (0, 1));
+    }
+
+    /// A heat map draws one rectangle per node in the colour of its value (the smallest at
+    /// viridis' first anchor, the largest at its last), skips non-finite values, and adds
+    /// 64 colour-bar bands; cell edges sit halfway between nodes.
+    #[test]
+    fn heat_map_colours_every_node() {
+        let (xs, ys) = (vec![0.0, 1.0, 2.0], vec![0.0, 2.0]);
+        let v = vec![0.0, 1.0, 2.0, 3.0, f64::NAN, 5.0];
+        let svg = heat_maps(
+            "t",
+            &xs,
+            &ys,
+            "x (mm)",
+            "y (mm)",
+            &[Field {
+                title: "p".into(),
+                unit: "kPa".into(),
+                values: &v,
+                log: false,
+            }],
+        );
+        let rects = svg.matches("<rect").count();
+        // background + 5 finite nodes + 64 bands (+ plotters' own frame rects, if any,
+        // counted by rendering the same figure with every node blank)
+        let blank = heat_maps(
+            "t",
+            &xs,
+            &ys,
+            "x (mm)",
+            "y (mm)",
+            &[Field {
+                title: "p".into(),
+                unit: "kPa".into(),
+                values: &[f64::NAN; 6],
+                log: false,
+            }],
+        );
+        assert_eq!(rects - blank.matches("<rect").count(), 5);
+        assert!(svg.contains("#440154") && svg.contains("#FDE725"));
+        assert_eq!(cell_edges(&[0.0, 1.0, 3.0]), vec![-0.5, 0.5, 2.0, 4.0]);
+        assert_eq!(viridis(0.0), RGBColor(0x44, 0x01, 0x54));
+        assert_eq!(viridis(1.0), RGBColor(0xfd, 0xe7, 0x25));
     }
 
     #[test]

@@ -374,6 +374,9 @@ pub fn point_output(sc: &skid_spec::Scene, k: usize, r: &PointResult) -> PointOu
             if let Some(s) = &r.fe_sliding {
                 f.extend(crate::fe_sliding::files(s, &prefix));
             }
+            if let Some(w) = &r.wet {
+                f.extend(crate::wet_tire::files(w, &prefix));
+            }
             f
         },
     }

@@ -368,3 +368,54 @@ pub fn tables(
     }
     vec![t, f]
 }
+
+/// The film of each speed at the end of its run as heat maps over the contact domain
+/// (`{prefix}wet_field_speed_NN.svg`, NN from 01 in speed order; issue #5's pressure-field
+/// plot): film pressure, solid-contact pressure and film thickness (log colour, the gap
+/// spans h_min to the inlet's millimetres). Speeds without a converged field have no file.
+pub fn files(points: &[WetPoint], prefix: &str) -> Vec<(String, String)> {
+    use crate::plot::{heat_maps, Field as Panel};
+    let mut out = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        let Some(f) = &p.field else { continue };
+        let nx = f.y.iter().take_while(|&&y| y == f.y[0]).count().max(1);
+        let xs: Vec<f64> = f.x[..nx].iter().map(|x| x * 1e3).collect();
+        let ys: Vec<f64> = f.y.iter().step_by(nx).map(|y| y * 1e3).collect();
+        let kpa = |v: &[f64]| v.iter().map(|p| p * 1e-3).collect::<Vec<f64>>();
+        let (pressure, contact) = (kpa(&f.pressure), kpa(&f.contact));
+        let film: Vec<f64> = f.film.iter().map(|h| h * 1e6).collect();
+        let mph = p.speed / skid_solver::units::MPH;
+        let svg = heat_maps(
+            &format!(
+                "Film at the end of the run, {:.1} m/s ({mph:.0} mph)",
+                p.speed
+            ),
+            &xs,
+            &ys,
+            "x (mm, + = towards the outlet)",
+            "y (mm)",
+            &[
+                Panel {
+                    title: "film pressure".into(),
+                    unit: "p (kPa)".into(),
+                    values: &pressure,
+                    log: false,
+                },
+                Panel {
+                    title: "solid-contact pressure (film below h_min)".into(),
+                    unit: "c (kPa)".into(),
+                    values: &contact,
+                    log: false,
+                },
+                Panel {
+                    title: "film thickness (log colour)".into(),
+                    unit: "h (um)".into(),
+                    values: &film,
+                    log: true,
+                },
+            ],
+        );
+        out.push((format!("{prefix}wet_field_speed_{:02}.svg", k + 1), svg));
+    }
+    out
+}

@@ -906,6 +906,21 @@ numerics: { level: ci, wet: { pavement_sampling: cell_average } }
         let film = num(w, "viscous_drag_n") + num(w, "pressure_drag_n");
         assert!((num(w, "total_drag_n") - film).abs() <= 1e-12 * film.abs());
     }
+    // the pressure-field plot of each speed (issue #5): three panels, one file per speed
+    for k in 1..=2 {
+        let svg = std::fs::read_to_string(
+            dir.path()
+                .join(format!("o/wet-contact-friction/wet_field_speed_{k:02}.svg")),
+        )
+        .unwrap();
+        for panel in ["film pressure", "solid-contact pressure", "film thickness"] {
+            assert!(svg.contains(panel), "speed {k}: no {panel} panel");
+        }
+    }
+    assert!(!dir
+        .path()
+        .join("o/wet-contact-friction/wet_field_speed_03.svg")
+        .exists());
     let default = std::fs::read_to_string(golden().join("lwst-wet-field/wet.csv")).unwrap();
     assert!(!default
         .lines()
