@@ -430,13 +430,21 @@ pub fn heat_maps(
                 .draw()
                 .ok();
             let nx = xs.len();
+            // 1.5 px in data units (map ≈ 520 × 230 px)
+            let pad = (
+                1.5 * (x_range.1 - x_range.0) / 520.0,
+                1.5 * (y_range.1 - y_range.0) / 230.0,
+            );
             let cells = (0..f.values.len().min(nx * ys.len())).filter_map(|k| {
                 let v = f.values[k];
                 let shown = v.is_finite() && (!f.log || v > 0.0);
                 let (i, j) = (k % nx, k / nx);
+                // each cell reaches ≈ 1.5 px into its upper neighbours (plotters rounds to
+                // whole pixels; abutting rectangles leave anti-aliasing hairlines between
+                // them when a viewer scales the SVG)
                 shown.then(|| {
                     Rectangle::new(
-                        [(ex[i], ey[j]), (ex[i + 1], ey[j + 1])],
+                        [(ex[i], ey[j]), (ex[i + 1] + pad.0, ey[j + 1] + pad.1)],
                         colour_of(v).filled(),
                     )
                 })
@@ -472,8 +480,9 @@ pub fn heat_maps(
             let bands = 64;
             bar.draw_series((0..bands).map(|b| {
                 let (a, c) = (b as f64 / bands as f64, (b + 1) as f64 / bands as f64);
+                let top = (c + 0.5 / bands as f64).min(1.0);
                 Rectangle::new(
-                    [(0.0, lo + a * (hi - lo)), (1.0, lo + c * (hi - lo))],
+                    [(0.0, lo + a * (hi - lo)), (1.0, lo + top * (hi - lo))],
                     viridis(0.5 * (a + c)).filled(),
                 )
             }))

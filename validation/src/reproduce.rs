@@ -10,7 +10,7 @@ use std::time::Instant;
 use skid_spec::Level;
 
 use crate::error::RunError;
-use crate::plot::{svg, Scale, Series};
+use crate::plot::{heat_maps, svg, Field as HeatField, Scale, Series};
 use crate::table::Table;
 
 /// Why a figure is not regenerated.
@@ -694,38 +694,44 @@ fn pressure_row(
         .collect()
 }
 
-/// Figs. 3.6 (steady) and 3.7 (transient): the film pressure along x at three positions
-/// across the width (centre, B/4, 3B/8), one table and plot per figure.
+/// Figs. 3.6 (steady) and 3.7 (transient), "pressure plot" of the whole film: the pressure
+/// at every node as a heat map over the contact domain (the dissertation's 3-D surface
+/// plot seen from above; the centreline cut is Fig. 3.8), one table (x, y, p) and plot per
+/// figure.
 fn fig_pressure_field(f: &SmoothFilm, transient: bool) -> Produced {
     let (id, state, what) = if transient {
         ("3.7", &f.transient, "transient")
     } else {
         ("3.6", &f.steady, "steady")
     };
-    let b = f.film.params.width;
-    let rows = [("centre", 0.0), ("B/4", 0.25 * b), ("3B/8", 0.375 * b)];
+    let tf = &f.film;
+    let (nxn, nyn) = tf.grid.shape();
+    let xs: Vec<f64> = (0..nxn).map(|i| tf.grid.x(i) * tf.scales.a * 1e3).collect();
+    let ys: Vec<f64> = (0..nyn).map(|j| tf.grid.y(j) * tf.scales.a * 1e3).collect();
+    let kpa: Vec<f64> = state
+        .pressure
+        .iter()
+        .map(|p| p * tf.scales.p_h * 1e-3)
+        .collect();
     let mut t = Table::new(&format!("fig-{id}"), &["x_mm", "y_mm", "pressure_kpa"]);
-    let mut series = Vec::new();
-    let mut peak: f64 = 0.0;
-    for (name, y) in rows {
-        let pts = pressure_row(f, state, y);
-        for &(x, p) in &pts {
-            peak = peak.max(p);
-            t.push(vec![x.into(), (y * 1e3).into(), p.into()]);
-        }
-        series.push(Series::line(format!("y = {name}"), pts));
+    for (k, &p) in kpa.iter().enumerate() {
+        t.push(vec![xs[k % nxn].into(), ys[k / nxn].into(), p.into()]);
     }
-    let lift = skid_solver::wet::forces::tire_forces(&f.film, state, &vec![0.0; f.film.len()]).lift;
-    let svg = svg(
-        &format!(
-            "Fig. {id}: film pressure along x, {what}, smooth pavement, 65 mph, 1 mm of water"
-        ),
+    let peak = kpa.iter().fold(0.0f64, |m, &p| m.max(p));
+    let svg = heat_maps(
+        &format!("Fig. {id}: film pressure, {what}, smooth pavement, 65 mph, 1 mm of water"),
+        &xs,
+        &ys,
         "x (mm, + = towards the outlet)",
-        "film pressure (kPa)",
-        &series,
-        Scale::Linear,
-        Scale::Linear,
+        "y (mm)",
+        &[HeatField {
+            title: format!("film pressure ({what})"),
+            unit: "p (kPa)".into(),
+            values: &kpa,
+            log: false,
+        }],
     );
+    let lift = skid_solver::wet::forces::tire_forces(&f.film, state, &vec![0.0; f.film.len()]).lift;
     Produced {
         figure: listed(id),
         scene: "wet-smooth-65mph",
@@ -802,8 +808,13 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
         .wet
         .as_ref()
         .ok_or_else(|| RunError::Golden(format!("{name} produced no wet result")))?;
-    let mut t = Table::new("fig-3.12", &["speed_mph", "x_mm", "mean_pressure_kpa"]);
-    let mut series = Vec::new();
+    let mut t = Table::new(
+        "fig-3.12",
+        &["speed_mph", "x_mm", "y_mm", "mean_pressure_kpa"],
+    );
+    // one heat-map panel per converged speed: (title, kPa at every node)
+    let mut panels: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut grid: Option<(Vec<f64>, Vec<f64>)> = None;
     let mut notes = Vec::new();
     let mut max_lift: f64 = 0.0;
     for w in wet {
@@ -812,30 +823,48 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
             notes.push(format!("{mph:.0} mph did not converge"));
             continue;
         };
-        let y0 = fl.y.iter().fold(f64::INFINITY, |m, y| m.min(y.abs()));
-        let pts: Vec<(f64, f64)> = (0..fl.x.len())
-            .filter(|&k| (fl.y[k].abs() - y0).abs() < 1e-12)
-            .map(|k| (fl.x[k] * 1e3, fl.mean_pressure[k] * 1e-3))
-            .collect();
-        let peak = pts.iter().fold(0.0f64, |m, p| m.max(p.1));
+        let nx = fl.y.iter().take_while(|&&y| y == fl.y[0]).count().max(1);
+        grid.get_or_insert_with(|| {
+            (
+                fl.x[..nx].iter().map(|x| x * 1e3).collect(),
+                fl.y.iter().step_by(nx).map(|y| y * 1e3).collect(),
+            )
+        });
+        let kpa: Vec<f64> = fl.mean_pressure.iter().map(|p| p * 1e-3).collect();
+        let peak = kpa.iter().fold(0.0f64, |m, &p| m.max(p));
         max_lift = max_lift.max(f.lift);
         notes.push(format!(
             "{mph:.0} mph: peak {peak:.1} kPa, lift {:.1} N",
             f.lift
         ));
-        for &(x, p) in &pts {
-            t.push(vec![rounded(mph).into(), x.into(), p.into()]);
+        for (k, &p) in kpa.iter().enumerate() {
+            t.push(vec![
+                rounded(mph).into(),
+                (fl.x[k] * 1e3).into(),
+                (fl.y[k] * 1e3).into(),
+                p.into(),
+            ]);
         }
-        series.push(Series::line(format!("{mph:.0} mph"), pts));
+        panels.push((format!("time-averaged film pressure, {mph:.0} mph"), kpa));
     }
     let load = set.base.tire.as_ref().map_or(0.0, |t| t.load);
-    let svg = svg(
-        "Fig. 3.12: time-averaged film pressure on the centre row, field pavement, 6.5 mm of water",
+    let (xs, ys) = grid.unwrap_or_default();
+    let fields: Vec<HeatField> = panels
+        .iter()
+        .map(|(title, v)| HeatField {
+            title: title.clone(),
+            unit: "p (kPa)".into(),
+            values: v,
+            log: false,
+        })
+        .collect();
+    let svg = heat_maps(
+        "Fig. 3.12: time-averaged film pressure, field pavement, 6.5 mm of water",
+        &xs,
+        &ys,
         "x (mm, + = towards the outlet)",
-        "average film pressure (kPa)",
-        &series,
-        Scale::Linear,
-        Scale::Linear,
+        "y (mm)",
+        &fields,
     );
     Ok(Produced {
         figure: listed("3.12"),
@@ -843,7 +872,7 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
         seconds,
         table: t,
         svg,
-        agreement: if series.is_empty() {
+        agreement: if panels.is_empty() {
             format!("cannot tell: {}", notes.join("; "))
         } else if max_lift >= load {
             format!(
