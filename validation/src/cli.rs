@@ -173,10 +173,12 @@ pub enum GoldenAction {
     },
 }
 
-/// A scene argument: an existing file, or a canonical scene name.
+/// A scene argument: an existing file, or a canonical scene name. A directory of that name
+/// (a previous run's output folder, `out/<scene>/`, when run from `out/`) does not shadow the
+/// canonical scene.
 pub fn load_scene(arg: &str, level: Option<Level>) -> Result<SceneSet, SpecError> {
     let p = Path::new(arg);
-    if p.exists() {
+    if p.is_file() || (p.exists() && scenes::canonical_yaml(arg).is_none()) {
         return skid_spec::load_file_with(p, level);
     }
     match scenes::canonical_yaml(arg) {

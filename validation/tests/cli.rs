@@ -985,3 +985,20 @@ fn fe_elastic_reference_difference_is_the_drive_friction() {
             .contains("<VTKFile type=\"UnstructuredGrid\""));
     }
 }
+
+/// A canonical scene name is not shadowed by a directory of the same name — running
+/// `skid run wet-inclined-pad` again from inside an output folder, which holds
+/// `wet-inclined-pad/` from the last run, must run the scene (it failed with "Is a
+/// directory"); a directory that is no canonical name still fails as a bad file, exit 2.
+#[test]
+fn a_directory_does_not_shadow_a_canonical_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("wet-inclined-pad")).unwrap();
+    let o = run_ci(dir.path(), "wet-inclined-pad");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(dir.path().join("o/wet-inclined-pad/summary.json").exists());
+    std::fs::create_dir(dir.path().join("not-a-scene")).unwrap();
+    let o = run_ci(dir.path(), "not-a-scene");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not-a-scene"));
+}
