@@ -109,8 +109,9 @@ const COLORS: [RGBColor; 6] = [
 
 /// A tick label with as many digits as the axis needs to tell its ticks apart: decimals
 /// from a tenth of the span on a linear axis (a μ_H axis over 2.9994e-5–3.0006e-5 had seven
-/// labels reading "0.00003"), scientific notation outside 1e-3–1e5; log axes (ticks at powers
-/// of ten) print the value with trailing zeros trimmed.
+/// labels reading "0.00003"), scientific notation outside 1e-3–1e5; log axes print values in
+/// 0.01–1e4 with trailing zeros trimmed and others in scientific notation (an ω axis read
+/// "10000, 1e5, 1e6").
 fn tick_label(v: f64, (lo, hi, scale): (f64, f64, Scale)) -> String {
     let mag = lo.abs().max(hi.abs());
     let trimmed = |t: String| {
@@ -121,7 +122,7 @@ fn tick_label(v: f64, (lo, hi, scale): (f64, f64, Scale)) -> String {
         }
     };
     if scale == Scale::Log {
-        return if (1e-3..1e5).contains(&v.abs()) {
+        return if (1e-2..1e4).contains(&v.abs()) {
             trimmed(format!("{v:.6}"))
         } else {
             format!("{v:e}")
@@ -596,6 +597,7 @@ mod tests {
         assert_eq!(tick_label(0.25, (0.08, 0.52, Scale::Linear)), "0.25");
         assert_eq!(tick_label(0.01, (0.001, 0.1, Scale::Log)), "0.01");
         assert_eq!(tick_label(1e-6, (1e-7, 1e-5, Scale::Log)), "1e-6");
+        assert_eq!(tick_label(1e4, (1e3, 1e7, Scale::Log)), "1e4");
     }
 
     /// Error bars are drawn and the axes include their ends.
