@@ -630,36 +630,26 @@ mod tests {
     #[test]
     fn heat_map_colours_every_node() {
         let (xs, ys) = (vec![0.0, 1.0, 2.0], vec![0.0, 2.0]);
-        let v = vec![0.0, 1.0, 2.0, 3.0, f64::NAN, 5.0];
-        let svg = heat_maps(
-            "t",
-            &xs,
-            &ys,
-            "x (mm)",
-            "y (mm)",
-            &[Field {
-                title: "p".into(),
-                unit: "kPa".into(),
-                values: &v,
-                log: false,
-            }],
-        );
+        let map = |values: &[f64]| {
+            heat_maps(
+                "t",
+                &xs,
+                &ys,
+                "x (mm)",
+                "y (mm)",
+                &[Field {
+                    title: "p".into(),
+                    unit: "kPa".into(),
+                    values,
+                    log: false,
+                }],
+            )
+        };
+        let svg = map(&[0.0, 1.0, 2.0, 3.0, f64::NAN, 5.0]);
         let rects = svg.matches("<rect").count();
-        // background + 5 finite nodes + 64 bands (+ plotters' own frame rects, if any,
-        // counted by rendering the same figure with every node blank)
-        let blank = heat_maps(
-            "t",
-            &xs,
-            &ys,
-            "x (mm)",
-            "y (mm)",
-            &[Field {
-                title: "p".into(),
-                unit: "kPa".into(),
-                values: &[f64::NAN; 6],
-                log: false,
-            }],
-        );
+        // 5 finite nodes more than the same figure with every node blank (which has the
+        // background, the 64 colour-bar bands and any frame rectangles of plotters')
+        let blank = map(&[f64::NAN; 6]);
         assert_eq!(rects - blank.matches("<rect").count(), 5);
         assert!(svg.contains("#440154") && svg.contains("#FDE725"));
         assert_eq!(cell_edges(&[0.0, 1.0, 3.0]), vec![-0.5, 0.5, 2.0, 4.0]);
