@@ -460,9 +460,16 @@ pub fn heat_maps(
                 .build_cartesian_2d(0.0..1.0, lo..hi)
                 .expect("ranges");
             let log = f.log;
+            // log colour: about one label per decade, so that they fall on powers of ten
+            let labels = if log {
+                ((hi - lo).ceil() as usize + 1).max(2)
+            } else {
+                10
+            };
             bar.configure_mesh()
                 .disable_mesh()
                 .disable_x_axis()
+                .y_labels(labels)
                 .y_desc(&f.unit)
                 .y_label_style(("sans-serif", 12))
                 .axis_desc_style(("sans-serif", 12))
