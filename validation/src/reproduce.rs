@@ -823,13 +823,7 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
             notes.push(format!("{mph:.0} mph did not converge"));
             continue;
         };
-        let nx = fl.y.iter().take_while(|&&y| y == fl.y[0]).count().max(1);
-        grid.get_or_insert_with(|| {
-            (
-                fl.x[..nx].iter().map(|x| x * 1e3).collect(),
-                fl.y.iter().step_by(nx).map(|y| y * 1e3).collect(),
-            )
-        });
+        grid.get_or_insert_with(|| fl.axes_mm());
         let kpa: Vec<f64> = fl.mean_pressure.iter().map(|p| p * 1e-3).collect();
         let peak = kpa.iter().fold(0.0f64, |m, &p| m.max(p));
         max_lift = max_lift.max(f.lift);

@@ -54,6 +54,22 @@ pub struct Field {
     pub mean_pressure: Vec<f64>,
 }
 
+impl Field {
+    /// The node coordinates along x and across y (mm) of the row-major grid the field is on.
+    pub fn axes_mm(&self) -> (Vec<f64>, Vec<f64>) {
+        let nx = self
+            .y
+            .iter()
+            .take_while(|&&y| y == self.y[0])
+            .count()
+            .max(1);
+        (
+            self.x[..nx].iter().map(|x| x * 1e3).collect(),
+            self.y.iter().step_by(nx).map(|y| y * 1e3).collect(),
+        )
+    }
+}
+
 fn field(t: &TireFilm, s: &FilmState, r: &[f64], mean_pressure: &[f64]) -> Field {
     let (nxn, _) = t.grid.shape();
     let h = s.gap(t, r);
@@ -378,9 +394,7 @@ pub fn files(points: &[WetPoint], prefix: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();
     for (k, p) in points.iter().enumerate() {
         let Some(f) = &p.field else { continue };
-        let nx = f.y.iter().take_while(|&&y| y == f.y[0]).count().max(1);
-        let xs: Vec<f64> = f.x[..nx].iter().map(|x| x * 1e3).collect();
-        let ys: Vec<f64> = f.y.iter().step_by(nx).map(|y| y * 1e3).collect();
+        let (xs, ys) = f.axes_mm();
         let kpa = |v: &[f64]| v.iter().map(|p| p * 1e-3).collect::<Vec<f64>>();
         let (pressure, contact) = (kpa(&f.pressure), kpa(&f.contact));
         let film: Vec<f64> = f.film.iter().map(|h| h * 1e6).collect();
