@@ -62,6 +62,69 @@ pub fn profile_plot(r: &PointResult) -> Option<String> {
     ))
 }
 
+/// The contact patch's plots: `footprint.svg`, the FE footprint's contact pressure along the
+/// patch (Fig. 2.6's cut), and `patch_pressure.svg`, the pressure the hysteresis model
+/// integrates over the patch as a heat map (Fig. 2.9), for the first speed (and the first
+/// sweep point) — the CSVs hold every speed.
+fn patch_plots(tables: &[Table]) -> Vec<File> {
+    let mut out = Vec::new();
+    if let Some(f) = tables.iter().find(|t| t.name == "footprint") {
+        let pts: Vec<(f64, f64)> = f
+            .column("x_mm")
+            .into_iter()
+            .zip(f.column("pressure_pa").into_iter().map(|p| p * 1e-3))
+            .collect();
+        out.push((
+            "footprint.svg".to_owned(),
+            svg(
+                "FE tire footprint: contact pressure along the patch (Fig. 2.6)",
+                "x (mm)",
+                "contact pressure (kPa)",
+                &[Series::markers("FE footprint, centre section", pts)],
+                Scale::Linear,
+                Scale::Linear,
+            ),
+        ));
+    }
+    if let Some(t) = tables.iter().find(|t| t.name == "patch_pressure") {
+        let (v, x, y, p) = (
+            t.column("speed_m_s"),
+            t.column("x_mm"),
+            t.column("y_mm"),
+            t.column("pressure_pa"),
+        );
+        // the first speed's block (rows y-major, x fastest)
+        let rows = v.iter().take_while(|&&s| s == v[0]).count();
+        let nx = y.iter().take_while(|&&yy| yy == y[0]).count().max(1);
+        let tensor = rows > 0 && rows % nx == 0 && (0..rows).all(|k| x[k] == x[k % nx]);
+        if tensor {
+            let xs = x[..nx].to_vec();
+            let ys: Vec<f64> = y[..rows].iter().step_by(nx).copied().collect();
+            let kpa: Vec<f64> = p[..rows].iter().map(|p| p * 1e-3).collect();
+            out.push((
+                "patch_pressure.svg".to_owned(),
+                crate::plot::heat_maps(
+                    &format!(
+                        "Contact pressure over the patch, {:.0} mph (Fig. 2.9)",
+                        v[0] / skid_solver::units::MPH
+                    ),
+                    &xs,
+                    &ys,
+                    "x (mm)",
+                    "y (mm)",
+                    &[crate::plot::Field {
+                        title: "pressure the hysteresis model integrates".into(),
+                        unit: "p (kPa)".into(),
+                        values: &kpa,
+                        log: false,
+                    }],
+                ),
+            ));
+        }
+    }
+    out
+}
+
 /// Render every output file of a scene set.
 pub fn render(
     set: &SceneSet,
@@ -153,6 +216,7 @@ pub fn render_outputs(
     if let Some(p) = outputs.first().and_then(|o| o.profile_svg.clone()) {
         files.push(("profile.svg".to_owned(), p));
     }
+    files.extend(patch_plots(&tables));
     for o in outputs {
         files.extend(o.files.iter().cloned());
     }
@@ -188,4 +252,48 @@ pub fn write_atomic(out: &Path, name: &str, files: &[File]) -> Result<PathBuf, R
         let _ = std::fs::remove_dir_all(&tmp);
     }
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The patch plots come from the footprint and patch-pressure tables: a footprint line
+    /// plot, and a heat map of the first speed's patch when its nodes form a tensor grid (no
+    /// heat map otherwise — a scattered patch would be drawn on the wrong cells).
+    #[test]
+    fn patch_plots_from_their_tables() {
+        let mut fp = Table::new("footprint", &["x_mm", "pressure_pa"]);
+        for i in 0..5 {
+            fp.push(vec![(i as f64).into(), 1e5.into()]);
+        }
+        let patch = |shift: f64| {
+            let mut t = Table::new(
+                "patch_pressure",
+                &["speed_m_s", "x_mm", "y_mm", "pressure_pa"],
+            );
+            for v in [10.0, 20.0] {
+                for j in 0..2 {
+                    for i in 0..3 {
+                        let x = i as f64 + if j == 1 { shift } else { 0.0 };
+                        t.push(vec![v.into(), x.into(), (j as f64).into(), 2e5.into()]);
+                    }
+                }
+            }
+            t
+        };
+        let names = |tables: &[Table]| -> Vec<String> {
+            patch_plots(tables).into_iter().map(|f| f.0).collect()
+        };
+        assert_eq!(
+            names(&[fp.clone(), patch(0.0)]),
+            vec!["footprint.svg", "patch_pressure.svg"]
+        );
+        assert_eq!(names(&[fp, patch(0.5)]), vec!["footprint.svg"]);
+        let heat = &patch_plots(&[patch(0.0)])[0].1;
+        assert!(
+            heat.contains("22 mph"),
+            "the first speed (10 m/s) in the title"
+        );
+    }
 }
