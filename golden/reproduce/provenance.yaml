@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: 18fac05e9a95eb80336f40a51e913849cd6f4a56
+commit: 57f6648074be34b1545159f115507aa745f36440
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

@@ -66,7 +66,7 @@ pub fn profile_plot(r: &PointResult) -> Option<String> {
 /// patch (Fig. 2.6's cut), and `patch_pressure.svg`, the pressure the hysteresis model
 /// integrates over the patch as a heat map (Fig. 2.9), for the first speed (and the first
 /// sweep point) — the CSVs hold every speed.
-fn patch_plots(tables: &[Table]) -> Vec<File> {
+pub fn patch_plots(tables: &[Table]) -> Vec<File> {
     let mut out = Vec::new();
     if let Some(f) = tables.iter().find(|t| t.name == "footprint") {
         let pts: Vec<(f64, f64)> = f

@@ -35,7 +35,8 @@ pub struct Figure {
 const FE: Missing = Missing::Data("the FE sliding cell runs (issue #7, in progress; exercise scenes fe-sliding-2d on hemispheres, fe-random-2d on a random profile), but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FE_WATER: Missing = Missing::Data("the FE water-level seal (§1.8.3: effective surface max(r, water level)) is in the sliding procedure, but these figures need the dissertation's tread rubber, whose constants are not printed and for which no citable SBR data set is in skid yet (docs/materials.md)");
 const FIELD: Missing = Missing::Data("the field measurements are only in figures the text copy lacks (golden/field/README.md); skid's model drag at the field conditions is in the default scene's wet.csv (lwst-wet-field, converged at both levels)");
-const FOOTPRINT: Missing = Missing::Data("the FE tire footprint and the analytical model on it run (issue #7: numerics.hysteresis.pressure: fe, exercise scene hysteresis-footprint, footprint.csv and patch_pressure.csv), but on a stand-in tire section and a synthetic rubber: the dissertation gives neither the E524 tire's construction nor its SBR's constants (docs/materials.md)");
+/// Why Figs. 2.6/2.9 are a stand-in, not the dissertation's footprint.
+const FOOTPRINT_STAND_IN: &str = "not comparable: skid's FE tire footprint (issue #7, numerics.hysteresis.pressure: fe) runs on a stand-in tire section and a synthetic rubber — the dissertation gives neither the E524 tire's construction nor its SBR's constants (docs/materials.md)";
 const SBR: Missing = Missing::Data("the dissertation's SBR constants are not printed and no citable SBR data set is in skid yet (docs/materials.md); the field measurements are only in figures the text copy lacks");
 
 /// Every figure issue #8 lists, in the dissertation's order.
@@ -104,7 +105,7 @@ pub const FIGURES: &[Figure] = &[
         section: "§2.3, §2.3.5",
         statement: "Averaged random pressure distribution under the tire.",
         model: "hysteresis",
-        missing: Some(FOOTPRINT),
+        missing: None,
     },
     Figure {
         id: "2.8",
@@ -1005,6 +1006,62 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     })
 }
 
+/// A figure id as a file-name part: "2.6/2.9" → "2.6_2.9".
+pub fn file_id(id: &str) -> String {
+    id.replace('/', "_")
+}
+
+/// Figs. 2.6/2.9 as a stand-in: the patch pressure the hysteresis model integrates when it
+/// takes skid's FE tire footprint (`hysteresis-footprint`: the footprint along x, spread
+/// across the width), first speed, as a heat map; the CSV is that field.
+fn fig_2_6(level: Level) -> Result<Produced, RunError> {
+    let name = "hysteresis-footprint";
+    let set = crate::cli::load_scene(name, Some(level))?;
+    let t0 = Instant::now();
+    let r = crate::runner::run_set(&set)?;
+    let seconds = t0.elapsed().as_secs_f64();
+    let tables = crate::report::point_tables(Some(&set.points[0]), &r[0]);
+    let patch = tables
+        .iter()
+        .find(|t| t.name == "patch_pressure")
+        .ok_or_else(|| RunError::Golden(format!("{name} produced no patch pressure")))?;
+    let (v, x, y, p) = (
+        patch.column("speed_m_s"),
+        patch.column("x_mm"),
+        patch.column("y_mm"),
+        patch.column("pressure_pa"),
+    );
+    let rows = v.iter().take_while(|&&s| s == v[0]).count();
+    let mut t = Table::new("fig-2.6_2.9", &["x_mm", "y_mm", "pressure_kpa"]);
+    for k in 0..rows {
+        t.push(vec![x[k].into(), y[k].into(), (p[k] * 1e-3).into()]);
+    }
+    let mean = p[..rows].iter().sum::<f64>() * 1e-3 / rows.max(1) as f64;
+    let (peak, at) = (0..rows).fold((0.0f64, 0.0), |(m, at), k| {
+        if p[k] * 1e-3 > m {
+            (p[k] * 1e-3, x[k])
+        } else {
+            (m, at)
+        }
+    });
+    let svg = crate::output::patch_plots(&tables)
+        .into_iter()
+        .find(|f| f.0 == "patch_pressure.svg")
+        .map(|f| f.1)
+        .ok_or_else(|| RunError::Golden(format!("{name}: the patch is not a tensor grid")))?;
+    Ok(Produced {
+        figure: listed("2.6/2.9"),
+        scene: name,
+        seconds,
+        table: t,
+        svg,
+        agreement: format!(
+            "{FOOTPRINT_STAND_IN}; on it the pressure is {mean:.0} kPa on average over the patch and peaks at {peak:.0} kPa at x = {at:.0} mm, towards the ends of the footprint (uniform across the width: the 2-D section is spread over it)"
+        ),
+        error: "the footprint's load balance holds to 1.7e-15 and its membrane pressure to 4e-6 (checks fe.footprint.*); the FE mesh's own discretisation error is not estimated here (docs/models/fe.md)".into(),
+    })
+}
+
 fn fig_2_8(level: Level) -> Result<Produced, RunError> {
     let set = crate::cli::load_scene("lwst-moist", Some(level))?;
     let t0 = Instant::now();
@@ -1094,6 +1151,7 @@ pub fn reproduce(
             "3.8" => produced.push(fig_3_8(smooth.as_ref().expect("run above"))),
             "3.5" => produced.push(fig_3_5(level)?),
             "2.8" => produced.push(fig_2_8(level)?),
+            "2.6/2.9" => produced.push(fig_2_6(level)?),
             "3.12" => produced.push(fig_3_12(level)?),
             "3.13a" => produced.push(fig_3_13(level, true)?),
             "3.13b" => produced.push(fig_3_13(level, false)?),
@@ -1107,8 +1165,11 @@ pub fn reproduce(
     }
     let mut files: Vec<(String, String)> = Vec::new();
     for p in &produced {
-        files.push((format!("fig-{}.csv", p.figure.id), p.table.to_csv()?));
-        files.push((format!("fig-{}.svg", p.figure.id), p.svg.clone()));
+        files.push((
+            format!("fig-{}.csv", file_id(p.figure.id)),
+            p.table.to_csv()?,
+        ));
+        files.push((format!("fig-{}.svg", file_id(p.figure.id)), p.svg.clone()));
     }
     let lvl = if level == Level::Ci { "ci" } else { "full" };
     let mut md = format!("# skid reproduce — the dissertation's figures\n\nskid {} · numerics level `{lvl}` · {} figures, {} regenerated\n\n", crate::VERSION, figs.len(), produced.len());
@@ -1130,7 +1191,7 @@ pub fn reproduce(
         let _ = write!(
             md,
             "\n## Fig. {} — {}\n\n- Dissertation ({}): {}\n- Scene: `{}`; model: {}; run time {:.3} s\n- Agreement: {}\n- Numerical error: {}\n- Data: `figures/fig-{}.csv`\n\n![Fig. {}](figures/fig-{}.svg)\n",
-            p.figure.id, p.figure.title, p.figure.section, p.figure.statement, p.scene, p.figure.model, p.seconds, p.agreement, p.error, p.figure.id, p.figure.id, p.figure.id
+            p.figure.id, p.figure.title, p.figure.section, p.figure.statement, p.scene, p.figure.model, p.seconds, p.agreement, p.error, file_id(p.figure.id), p.figure.id, file_id(p.figure.id)
         );
     }
     md.push_str("\nField measurements of the dissertation (Figs. 1.11, 1.12, 2.5, 2.10, 3.19) are only in figures that the text copy lacks; skid does not invent them (golden/field/README.md).\n");
