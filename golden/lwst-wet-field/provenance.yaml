@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: lwst-wet-field
 tool_version: 0.1.0
-commit: 18ee0d4e8ecdfa8bcb983128eed7890878d6c331
+commit: fb46c0257ae30bb5123f86b5af8f739486ba5798
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless lwst-wet-field
 seed: 3719

@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: 57f6648074be34b1545159f115507aa745f36440
+commit: fb46c0257ae30bb5123f86b5af8f739486ba5798
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

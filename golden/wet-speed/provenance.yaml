@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-speed
 tool_version: 0.1.0
-commit: 2797492f8fd767dd5ba8291271f83031e924dffe
+commit: fb46c0257ae30bb5123f86b5af8f739486ba5798
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-speed
 seed: 314

@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-width
 tool_version: 0.1.0
-commit: c2afe360379327d76a9debc4cd5e14bef345c366
+commit: fb46c0257ae30bb5123f86b5af8f739486ba5798
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-width
 seed: 314

@@ -745,7 +745,7 @@ fn fig_pressure_field(f: &SmoothFilm, transient: bool) -> Produced {
         ),
         error: format!(
             "Newton tolerance {:.0e} on the scaled residual ({}); the steady film's drag moves ±2 % over 24–96 cells (docs/reports/convergence.md)",
-            if transient { 100.0 * f.tolerance } else { f.tolerance },
+            if transient { crate::wet_tire::TRANSIENT_TOLERANCE_FACTOR * f.tolerance } else { f.tolerance },
             if transient { format!("{} steps over a smooth pavement", f.steps) } else { "steady".into() }
         ),
     }
@@ -790,7 +790,7 @@ fn fig_3_8(f: &SmoothFilm) -> Produced {
         },
         error: format!(
             "transient Newton tolerance {:.0e} vs steady {:.0e} on the scaled residuals",
-            100.0 * f.tolerance,
+            crate::wet_tire::TRANSIENT_TOLERANCE_FACTOR * f.tolerance,
             f.tolerance
         ),
     }
@@ -883,7 +883,7 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
         error: format!(
             "average over the steps after one domain crossing ({} steps at this level); Newton tolerance {:.0e} per step",
             set.base.numerics.wet.steps.saturating_sub(set.base.numerics.wet.grid),
-            100.0 * set.base.numerics.wet.tolerance
+            crate::wet_tire::TRANSIENT_TOLERANCE_FACTOR * set.base.numerics.wet.tolerance
         ),
     })
 }

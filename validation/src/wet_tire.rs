@@ -118,10 +118,18 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
     }
 }
 
+/// Per-step Newton tolerance of a transient, as a multiple of `numerics.wet.tolerance`
+/// (skid's choice, session 8: 1 — the transient is held to the steady tolerance). The
+/// dissertation relaxed the transient's criteria (§3.4.1.2) and skid did so by 100× until
+/// the projected line search made the tight transient cheaper than the relaxed guarded one:
+/// on the default scene at full, 22 s instead of 28 s, with the drag within 2e-8 of a
+/// 1000× tighter run instead of 1.7e-6 (docs/models/wet.md).
+pub const TRANSIENT_TOLERANCE_FACTOR: f64 = 1.0;
+
 /// The scene's solver settings for a film of `nx` cells along x: the steady solve at
-/// `numerics.wet.tolerance`, and a transient of `steps` steps whose per-step Newton tolerance
-/// is 100× looser (§3.4.1.2: the transient's criteria were relaxed), averaged after one
-/// domain crossing, one halving level allowed.
+/// `numerics.wet.tolerance`, and a transient of `steps` steps at
+/// [`TRANSIENT_TOLERANCE_FACTOR`] times it per step, averaged after one domain crossing,
+/// one halving level allowed.
 pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, TransientSettings) {
     let tolerance = scene.numerics.wet.tolerance;
     let steady = SteadySettings {
@@ -136,7 +144,7 @@ pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, Tran
         average_from: nx.min(steps.saturating_sub(1)),
         steady,
         newton: NewtonSettings {
-            tolerance: 100.0 * tolerance,
+            tolerance: TRANSIENT_TOLERANCE_FACTOR * tolerance,
             max_iterations: 60,
         },
         max_halvings: 1,

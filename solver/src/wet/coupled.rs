@@ -87,11 +87,6 @@ pub struct System<'a> {
     /// Smoothing μ of the Fischer–Burmeister functions ([`FB_SMOOTHING`] at the end of
     /// every continuation; larger values start a solve away from the kink).
     pub smoothing: f64,
-    /// Keep gaps above the film terms' floor in the line search (fraction to the boundary;
-    /// see [`solve`]). On by default; the transient step and the pavement continuation
-    /// retry without it when a guarded solve fails (on very rough pavements the guard can
-    /// hold every step short).
-    pub gap_guard: bool,
 }
 
 impl<'a> System<'a> {
@@ -105,7 +100,6 @@ impl<'a> System<'a> {
             transient: None,
             film_on: true,
             smoothing: FB_SMOOTHING,
-            gap_guard: true,
         }
     }
 }
@@ -271,7 +265,7 @@ struct Linearised {
 const FIELDS: usize = 4;
 
 /// The floor H_min/10 of the gap the film terms see (below every converged gap, H ≥ H_min):
-/// one definition for the assembly, the water balance and the line search's gap guard.
+/// one definition for the assembly and the water balance.
 fn film_floor(t: &TireFilm) -> f64 {
     0.1 * t.min_film
 }
@@ -834,24 +828,21 @@ pub fn solve(
             0.5 * (l.residual.iter().map(|v| v * v).sum::<f64>() + l.load_residual.powi(2))
         };
         let f0 = merit(&lin);
-        // Fraction to the boundary: no step takes a gap that is above the film terms'
-        // floor (H_min/10) below it — beyond it the floored terms have no derivative and
-        // Newton loses its descent direction (with `lifted_over` starts this made the
-        // field pavement's transient converge in ≈ 17 iterations per step, without
-        // fallbacks, where it had stalled at line-search steps of 1e-9).
+        // Projected trials: with the film on, every trial's bed is lifted where its gap
+        // would fall below h_min (`lifted_over`), so the film terms never see a gap below
+        // their floor, where they have no derivative and Newton loses its descent direction.
+        // It replaced (session 8) a fraction-to-the-boundary rule that held α short of the
+        // floor: that rule pinned any node approaching the floor (α shrinking ×0.1 per
+        // iteration). Measured on the default scene at full: 1132 instead of 2325 Newton
+        // iterations at the same tolerances, and at tight tolerances the same solution as
+        // the guarded solve's to 3e-10 (docs/models/wet.md, session 8).
         let mut alpha: f64 = 1.0;
-        if sys.gap_guard {
-            let floor = film_floor(sys.film);
-            for (k, hk) in s.gap(sys.film, sys.roughness).iter().enumerate() {
-                let dh = dx[FIELDS * k + 2] + dh0;
-                if *hk > floor && dh < 0.0 {
-                    alpha = alpha.min(0.9 * (hk - floor) / -dh);
-                }
-            }
-        }
         let mut accepted = None;
         for _ in 0..30 {
-            let trial = apply(&s, &dx, dh0, alpha);
+            let mut trial = apply(&s, &dx, dh0, alpha);
+            if sys.film_on {
+                trial = trial.lifted_over(sys.film, sys.roughness);
+            }
             let tl = assemble(sys, &trial, false);
             let f1 = merit(&tl);
             if f1.is_finite() && f1 <= (1.0 - 1e-4 * alpha) * f0 {

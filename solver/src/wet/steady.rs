@@ -92,7 +92,6 @@ fn steady_smooth(
         transient: None,
         film_on: false,
         smoothing: FB_SMOOTHING,
-        gap_guard: true,
     };
     let (state, rep) = solve(
         &dry,
@@ -173,8 +172,7 @@ fn continue_pavement(
             roughness: &r,
             ..*template
         };
-        // the guarded solve from a lifted start, then (on very rough pavements, where the
-        // guard can hold every step short) the plain one from the last state
+        // the solve from a lifted start, then from the last state itself
         let res = solve(
             &sys,
             &state.lifted_over(template.film, &r),
@@ -183,13 +181,7 @@ fn continue_pavement(
             "steady",
             0,
         )
-        .or_else(|_| {
-            let plain = System {
-                gap_guard: false,
-                ..sys
-            };
-            solve(&plain, &state, newton, pattern, "steady", 0)
-        });
+        .or_else(|_| solve(&sys, &state, newton, pattern, "steady", 0));
         match res {
             Ok((next, rep)) => {
                 iterations += rep.iterations;

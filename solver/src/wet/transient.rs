@@ -123,10 +123,10 @@ struct Stepped {
 }
 
 /// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`: first
-/// guarded from the state lifted over `r_new` ([`FilmState::lifted_over`]); then plain
-/// (no gap guard) from the state as it is; then the pavement homotopy at fixed ΔT
-/// ([`pavement_homotopy`], guarded, lifted starts — session 3 had tried it unguarded and
-/// unlifted, where it rarely helped); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
+/// from the state lifted over `r_new` ([`FilmState::lifted_over`]); then from the state as
+/// it is; then the pavement homotopy at fixed ΔT ([`pavement_homotopy`], lifted starts —
+/// session 3 had tried it without the lifted starts and the gap safeguard, where it rarely
+/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve`]); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
 /// the state (away from the complementarity kinks); last, two half steps over the pavement
 /// halfway (this changes the time discretisation of that step; up to `max_halvings` levels).
 #[allow(clippy::too_many_arguments)] // one recursive time step and its bookkeeping
@@ -143,7 +143,7 @@ fn step(
 ) -> Result<Stepped, WetError> {
     let old_flux = state.flux(t, r_old);
     // The previous state, with the bed lifted where the pavement now reaches above the
-    // film threshold, is the guarded solve's start; every fallback (and both half steps)
+    // film threshold, is the first solve's start; every fallback (and both half steps)
     // starts from the previous state itself.
     let lifted = state.lifted_over(t, r_new);
     let sys = System {
@@ -156,7 +156,6 @@ fn step(
         }),
         film_on: true,
         smoothing: FB_SMOOTHING,
-        gap_guard: true,
     };
     let accepted = |s: FilmState, iterations: usize, fallback: bool| {
         let b = mass_balance(&sys, &s);
@@ -175,17 +174,12 @@ fn step(
         Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
         Err(e) => e,
     };
-    // the plain step from the previous state: on very rough pavements the gap guard can
-    // hold every Newton step short
-    let sys = System {
-        gap_guard: false,
-        ..sys
-    };
+    // the step from the previous state itself (not lifted)
     if let Ok((s, r)) = solve(&sys, state, &settings.newton, pattern, "transient", n) {
         return Ok(accepted(s, r.iterations, true));
     }
     // the pavement homotopy at fixed ΔT: the step's own system reached through
-    // PAVEMENT_INCREMENTS pavements between r_old and r_new, each solve guarded and started
+    // PAVEMENT_INCREMENTS pavements between r_old and r_new, each solve started
     // from the last one lifted over its pavement (the time discretisation is kept)
     if let Some((s, its)) = pavement_homotopy(t, state, r_old, r_new, &sys, settings, pattern, n) {
         return Ok(accepted(s, its, true));
@@ -252,13 +246,13 @@ fn step(
 }
 
 /// Pavement increments of the fallback homotopy of [`step`] (skid's choice: on the field
-/// pavement at 80² cells, cell-averaged, it carried steps that failed the plain and guarded
+/// pavement at 80² cells, cell-averaged, it carried steps that failed the first two
 /// solves; session 5).
 pub const PAVEMENT_INCREMENTS: usize = 4;
 
 /// Solve the step's system `sys` (pavement `r_new`, old flux and ΔT of the step) through the
-/// pavements r_old + (m/M)(r_new − r_old), m = 1 … M = [`PAVEMENT_INCREMENTS`], each guarded
-/// and started from the previous solution lifted over its pavement. Only the last system is
+/// pavements r_old + (m/M)(r_new − r_old), m = 1 … M = [`PAVEMENT_INCREMENTS`], each
+/// started from the previous solution lifted over its pavement. Only the last system is
 /// the step's; the intermediate ones are a path to it. `None` if any increment fails.
 #[allow(clippy::too_many_arguments)] // the step's data, passed through
 fn pavement_homotopy(
@@ -278,7 +272,6 @@ fn pavement_homotopy(
         let r = pavement_between(r_old, r_new, f);
         let sm = System {
             roughness: &r,
-            gap_guard: true,
             ..*sys
         };
         let (next, rep) = solve(
