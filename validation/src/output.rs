@@ -62,6 +62,32 @@ pub fn profile_plot(r: &PointResult) -> Option<String> {
     ))
 }
 
+/// The patch pressure of the first speed (the first block of `patch_pressure.csv`'s rows,
+/// y-major, x fastest): node positions (mm) and pressure (kPa).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatchField {
+    pub speed: f64,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub pressure_kpa: Vec<f64>,
+}
+
+/// [`PatchField`] from a point's tables, if it has a patch pressure.
+pub fn first_speed_patch(tables: &[Table]) -> Option<PatchField> {
+    let t = tables.iter().find(|t| t.name == "patch_pressure")?;
+    let v = t.column("speed_m_s");
+    let rows = v.iter().take_while(|&&s| s == v[0]).count();
+    Some(PatchField {
+        speed: *v.first()?,
+        x: t.column("x_mm")[..rows].to_vec(),
+        y: t.column("y_mm")[..rows].to_vec(),
+        pressure_kpa: t.column("pressure_pa")[..rows]
+            .iter()
+            .map(|p| p * 1e-3)
+            .collect(),
+    })
+}
+
 /// The contact patch's plots: `footprint.svg`, the FE footprint's contact pressure along the
 /// patch (Fig. 2.6's cut), and `patch_pressure.svg`, the pressure the hysteresis model
 /// integrates over the patch as a heat map (Fig. 2.9), for the first speed (and the first
@@ -86,27 +112,20 @@ pub fn patch_plots(tables: &[Table]) -> Vec<File> {
             ),
         ));
     }
-    if let Some(t) = tables.iter().find(|t| t.name == "patch_pressure") {
-        let (v, x, y, p) = (
-            t.column("speed_m_s"),
-            t.column("x_mm"),
-            t.column("y_mm"),
-            t.column("pressure_pa"),
-        );
-        // the first speed's block (rows y-major, x fastest)
-        let rows = v.iter().take_while(|&&s| s == v[0]).count();
-        let nx = y.iter().take_while(|&&yy| yy == y[0]).count().max(1);
-        let tensor = rows > 0 && rows % nx == 0 && (0..rows).all(|k| x[k] == x[k % nx]);
+    if let Some(fp) = first_speed_patch(tables) {
+        let nx = fp.y.iter().take_while(|&&yy| yy == fp.y[0]).count().max(1);
+        let rows = fp.x.len();
+        let tensor = rows > 0 && rows % nx == 0 && (0..rows).all(|k| fp.x[k] == fp.x[k % nx]);
         if tensor {
-            let xs = x[..nx].to_vec();
-            let ys: Vec<f64> = y[..rows].iter().step_by(nx).copied().collect();
-            let kpa: Vec<f64> = p[..rows].iter().map(|p| p * 1e-3).collect();
+            let xs = fp.x[..nx].to_vec();
+            let ys: Vec<f64> = fp.y.iter().step_by(nx).copied().collect();
+            let kpa = &fp.pressure_kpa;
             out.push((
                 "patch_pressure.svg".to_owned(),
                 crate::plot::heat_maps(
                     &format!(
                         "Contact pressure over the patch, {:.0} mph (Fig. 2.9)",
-                        v[0] / skid_solver::units::MPH
+                        fp.speed / skid_solver::units::MPH
                     ),
                     &xs,
                     &ys,
@@ -115,7 +134,7 @@ pub fn patch_plots(tables: &[Table]) -> Vec<File> {
                     &[crate::plot::Field {
                         title: "pressure the hysteresis model integrates".into(),
                         unit: "p (kPa)".into(),
-                        values: &kpa,
+                        values: kpa,
                         log: false,
                     }],
                 ),

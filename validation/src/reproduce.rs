@@ -1021,25 +1021,21 @@ fn fig_2_6(level: Level) -> Result<Produced, RunError> {
     let r = crate::runner::run_set(&set)?;
     let seconds = t0.elapsed().as_secs_f64();
     let tables = crate::report::point_tables(Some(&set.points[0]), &r[0]);
-    let patch = tables
-        .iter()
-        .find(|t| t.name == "patch_pressure")
+    let fp = crate::output::first_speed_patch(&tables)
         .ok_or_else(|| RunError::Golden(format!("{name} produced no patch pressure")))?;
-    let (v, x, y, p) = (
-        patch.column("speed_m_s"),
-        patch.column("x_mm"),
-        patch.column("y_mm"),
-        patch.column("pressure_pa"),
-    );
-    let rows = v.iter().take_while(|&&s| s == v[0]).count();
     let mut t = Table::new("fig-2.6_2.9", &["x_mm", "y_mm", "pressure_kpa"]);
-    for k in 0..rows {
-        t.push(vec![x[k].into(), y[k].into(), (p[k] * 1e-3).into()]);
+    for k in 0..fp.x.len() {
+        t.push(vec![
+            fp.x[k].into(),
+            fp.y[k].into(),
+            fp.pressure_kpa[k].into(),
+        ]);
     }
-    let mean = p[..rows].iter().sum::<f64>() * 1e-3 / rows.max(1) as f64;
+    let rows = fp.x.len();
+    let mean = fp.pressure_kpa.iter().sum::<f64>() / rows.max(1) as f64;
     let (peak, at) = (0..rows).fold((0.0f64, 0.0), |(m, at), k| {
-        if p[k] * 1e-3 > m {
-            (p[k] * 1e-3, x[k])
+        if fp.pressure_kpa[k] > m {
+            (fp.pressure_kpa[k], fp.x[k])
         } else {
             (m, at)
         }
