@@ -527,6 +527,39 @@ fn slide(visco: bool, seal: Option<f64>, per: usize) -> Result<(Friction, f64), 
     slide_rubber(p4.e_inf, terms, 16.7, seal, per)
 }
 
+/// The FE checks' nearly incompressible rubber: E∞ and Prony `terms` at ν∞ = 0.4995, as a
+/// constitutive law.
+fn rubber_law(e_inf: f64, terms: Vec<skid_solver::material::PronyTerm>) -> Result<Law, String> {
+    let m = Material::resolve(&MaterialInput {
+        e_inf: Some(e_inf),
+        prony: terms,
+        poisson: Some(0.4995),
+        ..Default::default()
+    })
+    .map_err(|e| e.to_string())?;
+    Law::from_material(&m, None).map_err(|e| e.to_string())
+}
+
+/// The random-cell checks' Gaussian surface: rms 0.2 mm, ℓ = 1 mm, sampled at 0.25 mm,
+/// seed 11, `length` long (and `width` wide for a height field).
+fn random_cell_surface(
+    length: f64,
+    width: Option<f64>,
+) -> Result<skid_solver::surface::Surface, String> {
+    use skid_solver::surface::{generate, GaussianAmplitude, GaussianParams, Grid, SurfaceParams};
+    generate(&SurfaceParams::Gaussian(GaussianParams {
+        amplitude: GaussianAmplitude::Rms(2e-4),
+        correlation_length: Some(1e-3),
+        grid: Grid {
+            length,
+            width,
+            spacing: 2.5e-4,
+            seed: 11,
+        },
+    }))
+    .map_err(|e| e.to_string())
+}
+
 /// [`slide`]'s cell with the rubber E∞ + `terms` (ν∞ = 0.4995) at `speed` (m/s).
 fn slide_rubber(
     e_inf: f64,
@@ -535,14 +568,7 @@ fn slide_rubber(
     seal: Option<f64>,
     per: usize,
 ) -> Result<(Friction, f64), String> {
-    let m = Material::resolve(&MaterialInput {
-        e_inf: Some(e_inf),
-        prony: terms,
-        poisson: Some(0.4995),
-        ..Default::default()
-    })
-    .map_err(|e| e.to_string())?;
-    let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+    let law = rubber_law(e_inf, terms)?;
     let (pitch, t_press, slide) = (2e-3, 1e-3, 3usize);
     let p = sliding_cell(
         law,
@@ -588,38 +614,18 @@ fn slide_rubber(
 /// friction over the last period. `visco = false` drops the Prony branches. Cached.
 fn profile_run(visco: bool) -> Result<(Friction, f64), String> {
     use skid_solver::fe::contact::ProfileCell;
-    use skid_solver::surface::{
-        generate, GaussianAmplitude, GaussianParams, Grid, Surface, SurfaceParams,
-    };
+    use skid_solver::surface::Surface;
     use std::sync::OnceLock;
     static RUNS: [OnceLock<Result<(Friction, f64), String>>; 2] =
         [OnceLock::new(), OnceLock::new()];
     RUNS[usize::from(visco)]
         .get_or_init(|| {
-            let surface = generate(&SurfaceParams::Gaussian(GaussianParams {
-                amplitude: GaussianAmplitude::Rms(2e-4),
-                correlation_length: Some(1e-3),
-                grid: Grid {
-                    length: 1e-2,
-                    width: None,
-                    spacing: 2.5e-4,
-                    seed: 11,
-                },
-            }))
-            .map_err(|e| e.to_string())?;
-            let Surface::Profile(profile) = surface else {
+            let Surface::Profile(profile) = random_cell_surface(1e-2, None)? else {
                 return Err("expected a profile".into());
             };
             let cell = ProfileCell::new(&profile);
             let p4 = skid_solver::test_problems::prony4();
-            let m = Material::resolve(&MaterialInput {
-                e_inf: Some(p4.e_inf),
-                prony: if visco { p4.terms } else { Vec::new() },
-                poisson: Some(0.4995),
-                ..Default::default()
-            })
-            .map_err(|e| e.to_string())?;
-            let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+            let law = rubber_law(p4.e_inf, if visco { p4.terms } else { Vec::new() })?;
             let (speed, t_press, per, periods) = (13.4112, 1.0, 320usize, 2usize);
             let problem = skid_solver::fe::test_problems::pressure_loaded(
                 sliding_cell_over(
@@ -699,31 +705,12 @@ const WAVY: [(f64, usize); 5] = [(0.3, 64), (1.0, 64), (3.0, 64), (0.3, 32), (0.
 fn field_elastic_limit() -> Result<f64, String> {
     use skid_solver::fe::contact::FieldCell;
     use skid_solver::fe::test_problems::sliding_cell_3d_over;
-    use skid_solver::surface::{
-        generate, GaussianAmplitude, GaussianParams, Grid, Surface, SurfaceParams,
-    };
-    let surface = generate(&SurfaceParams::Gaussian(GaussianParams {
-        amplitude: GaussianAmplitude::Rms(2e-4),
-        correlation_length: Some(1e-3),
-        grid: Grid {
-            length: 3e-3,
-            width: Some(3e-3),
-            spacing: 2.5e-4,
-            seed: 11,
-        },
-    }))
-    .map_err(|e| e.to_string())?;
-    let Surface::Field(field) = surface else {
+    use skid_solver::surface::Surface;
+    let Surface::Field(field) = random_cell_surface(3e-3, Some(3e-3))? else {
         return Err("expected a height field".into());
     };
     let cell = FieldCell::new(&field);
-    let m = Material::resolve(&MaterialInput {
-        e_inf: Some(skid_solver::test_problems::prony4().e_inf),
-        poisson: Some(0.4995),
-        ..Default::default()
-    })
-    .map_err(|e| e.to_string())?;
-    let law = Law::from_material(&m, None).map_err(|e| e.to_string())?;
+    let law = rubber_law(skid_solver::test_problems::prony4().e_inf, Vec::new())?;
     let (speed, t_press, per) = (13.4112, 1.0, 16usize);
     let problem = pressure_loaded(
         sliding_cell_3d_over(
