@@ -253,11 +253,8 @@ pub struct Produced {
 
 fn fig_3_5(level: Level) -> Result<Produced, RunError> {
     use skid_solver::wet::pads::closed_form;
-    let set = crate::cli::load_scene("wet-inclined-pad", Some(level))?;
+    let (set, r, seconds) = run_scene("wet-inclined-pad", level)?;
     let sc = &set.base;
-    let t0 = Instant::now();
-    let r = crate::runner::run_set(&set)?;
-    let seconds = t0.elapsed().as_secs_f64();
     let film = r[0]
         .film
         .as_ref()
@@ -340,10 +337,7 @@ fn fig_wet_drag(
     x_of: fn(&skid_spec::Scene, &crate::wet_tire::WetPoint) -> f64,
     verdict: Verdict,
 ) -> Result<Produced, RunError> {
-    let set = crate::cli::load_scene(name, Some(level))?;
-    let t0 = Instant::now();
-    let r = crate::runner::run_set(&set)?;
-    let seconds = t0.elapsed().as_secs_f64();
+    let (set, r, seconds) = run_scene(name, level)?;
     let mut t = Table::new(
         &format!("fig-{id}"),
         &[
@@ -801,10 +795,7 @@ fn fig_3_8(f: &SmoothFilm) -> Produced {
 /// speed.
 fn fig_3_12(level: Level) -> Result<Produced, RunError> {
     let name = "lwst-wet-field";
-    let set = crate::cli::load_scene(name, Some(level))?;
-    let t0 = Instant::now();
-    let r = crate::runner::run_set(&set)?;
-    let seconds = t0.elapsed().as_secs_f64();
+    let (set, r, seconds) = run_scene(name, level)?;
     let wet = r[0]
         .wet
         .as_ref()
@@ -1006,6 +997,18 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     })
 }
 
+/// Load a canonical scene at `level` and run it: the set, its point results and the run's
+/// wall time (s) — the figures' common start.
+fn run_scene(
+    name: &str,
+    level: Level,
+) -> Result<(skid_spec::SceneSet, Vec<crate::runner::PointResult>, f64), RunError> {
+    let set = crate::cli::load_scene(name, Some(level))?;
+    let t0 = Instant::now();
+    let r = crate::runner::run_set(&set)?;
+    Ok((set, r, t0.elapsed().as_secs_f64()))
+}
+
 /// A figure id as a file-name part: "2.6/2.9" → "2.6_2.9".
 pub fn file_id(id: &str) -> String {
     id.replace('/', "_")
@@ -1016,10 +1019,7 @@ pub fn file_id(id: &str) -> String {
 /// across the width), first speed, as a heat map; the CSV is that field.
 fn fig_2_6(level: Level) -> Result<Produced, RunError> {
     let name = "hysteresis-footprint";
-    let set = crate::cli::load_scene(name, Some(level))?;
-    let t0 = Instant::now();
-    let r = crate::runner::run_set(&set)?;
-    let seconds = t0.elapsed().as_secs_f64();
+    let (set, r, seconds) = run_scene(name, level)?;
     let tables = crate::report::point_tables(Some(&set.points[0]), &r[0]);
     let fp = crate::output::first_speed_patch(&tables)
         .ok_or_else(|| RunError::Golden(format!("{name} produced no patch pressure")))?;
@@ -1059,10 +1059,7 @@ fn fig_2_6(level: Level) -> Result<Produced, RunError> {
 }
 
 fn fig_2_8(level: Level) -> Result<Produced, RunError> {
-    let set = crate::cli::load_scene("lwst-moist", Some(level))?;
-    let t0 = Instant::now();
-    let r = crate::runner::run_set(&set)?;
-    let seconds = t0.elapsed().as_secs_f64();
+    let (_, r, seconds) = run_scene("lwst-moist", level)?;
     let tx = r[0]
         .texture
         .as_ref()
