@@ -196,12 +196,19 @@ impl FilmState {
     /// stalled at its first step). Newton then restores the bed balance and the contact.
     pub fn lifted_over(&self, t: &TireFilm, roughness: &[f64]) -> FilmState {
         let mut out = self.clone();
-        for (w, h) in out.deflection.iter_mut().zip(self.gap(t, roughness)) {
+        out.lift_over(t, roughness);
+        out
+    }
+
+    /// [`FilmState::lifted_over`] in place (the line search's projection of every trial).
+    fn lift_over(&mut self, t: &TireFilm, roughness: &[f64]) {
+        let h0 = self.approach;
+        for ((w, s), r) in self.deflection.iter_mut().zip(&t.shape).zip(roughness) {
+            let h = h0 + s + *w - r;
             if h < t.min_film {
                 *w += t.min_film - h;
             }
         }
-        out
     }
 
     /// Film gap H at the nodes.
@@ -829,7 +836,7 @@ pub fn solve(
         };
         let f0 = merit(&lin);
         // Projected trials: with the film on, every trial's bed is lifted where its gap
-        // would fall below h_min (`lifted_over`), so the film terms never see a gap below
+        // would fall below h_min (`lift_over`), so the film terms never see a gap below
         // their floor, where they have no derivative and Newton loses its descent direction.
         // It replaced (session 8) a fraction-to-the-boundary rule that held α short of the
         // floor: that rule pinned any node approaching the floor (α shrinking ×0.1 per
@@ -841,7 +848,7 @@ pub fn solve(
         for _ in 0..30 {
             let mut trial = apply(&s, &dx, dh0, alpha);
             if sys.film_on {
-                trial = trial.lifted_over(sys.film, sys.roughness);
+                trial.lift_over(sys.film, sys.roughness);
             }
             let tl = assemble(sys, &trial, false);
             let f1 = merit(&tl);
