@@ -6,6 +6,7 @@
 //! says so (`friction` → `None`).
 
 use proptest::prelude::*;
+use skid_solver::fe::contact::Coulomb;
 use skid_solver::fe::sliding::friction;
 use skid_solver::fe::test_problems::{pressure_loaded, sliding_cell};
 use skid_solver::fe::{solve, FeError, FeNumerics, Law, Model};
@@ -79,6 +80,62 @@ proptest! {
                         prop_assert!(f.mu_force.is_finite(), "mu_F = {}", f.mu_force);
                     }
                     // No friction only when contact was lost (a cap between contact nodes).
+                    None => prop_assert!(sol.steps.iter().any(|s| s.contact_nodes == 0)),
+                }
+            }
+            Err(FeError::NotConverged { history, .. }) => {
+                prop_assert!(history.iter().all(|r| !r.is_nan()));
+            }
+            Err(e) => prop_assert!(false, "unexpected error {e}"),
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 8,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0xc0_0101),
+        ..ProptestConfig::default()
+    })]
+
+    /// The same with Coulomb friction μ_c ∈ [0.05, 1] at the contact (ε_T = ε_N): the run
+    /// converges — μ_E ≥ 0 and μ_F ≥ μ_E·(1 − 5 %) finite, the interface dissipation ≥ 0 —
+    /// or fails typed. (μ_F ≥ μ_E up to the window's stored-energy change and the coarse
+    /// 8-steps-per-pitch force average, which the energy-vs-force checks measure.)
+    #[test]
+    fn sliding_with_friction_converges_or_fails_typed(
+        m in material(),
+        pressure in 10e3..1e6f64,
+        speed in 1.0..40.0f64,
+        pitch_mm in 1.0..4.0f64,
+        mu_c in 0.05..1.0f64,
+        nx in 8usize..16,
+    ) {
+        let law = Law::from_material(&m, None).unwrap();
+        let pitch = pitch_mm * 1e-3;
+        let radius = 0.5 * pitch;
+        let t_press = 1e-3;
+        let cell = sliding_cell(law, pitch, radius, 1, 2e-3, nx, 4, 0.0, t_press, speed, 2.0);
+        let mut cell = pressure_loaded(cell, pressure, t_press, 1e-3 * radius);
+        let c = cell.contact.as_mut().unwrap();
+        c.coulomb = Some(Coulomb { coefficient: mu_c, penalty: c.penalty });
+        let contact = c.clone();
+        let model = Model::new(cell).unwrap();
+        let mut times: Vec<f64> = (1..=5).map(|i| t_press * i as f64 / 5.0).collect();
+        for i in 1..=16 {
+            times.push(t_press + (i as f64 / 8.0) * pitch / speed);
+        }
+        match solve(&model, &FeNumerics::default(), &times) {
+            Ok(sol) => {
+                for s in &sol.steps {
+                    prop_assert!(s.external_work.is_finite() && s.interface_dissipated.is_finite());
+                }
+                match friction(&sol, &contact, 2, pitch) {
+                    Some(f) => {
+                        prop_assert!(f.mu_energy.is_finite() && f.mu_energy >= -1e-9, "mu_E = {}", f.mu_energy);
+                        prop_assert!(f.interface_dissipated >= 0.0, "interface {}", f.interface_dissipated);
+                        prop_assert!(f.mu_force.is_finite() && f.mu_force >= 0.95 * f.mu_energy, "mu_F = {} mu_E = {}", f.mu_force, f.mu_energy);
+                    }
                     None => prop_assert!(sol.steps.iter().any(|s| s.contact_nodes == 0)),
                 }
             }

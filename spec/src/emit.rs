@@ -329,5 +329,6 @@ fn fe_value(sc: &Scene) -> Value {
         .put("steps_per_pitch", int(f.steps_per_pitch))
         .put("press_time", q(f.press_time, D::Time))
         .put("elastic_reference", Value::Bool(f.elastic_reference))
+        .put("contact_friction", q(f.contact_friction, D::Dimensionless))
         .done()
 }

@@ -309,6 +309,8 @@ pub struct FeSettings {
     pub press_time: f64,
     /// Also run each speed without viscoelasticity (§2.2.5's difference).
     pub elastic_reference: bool,
+    /// Coulomb friction coefficient at the rubber–pavement contact (–; 0 = frictionless).
+    pub contact_friction: f64,
 }
 
 /// FE sliding over a generated random pavement (issue #7): the cell is one period of the
@@ -496,6 +498,7 @@ fn resolve_fe_numerics(f: Option<&RawFeNumerics>, level: Level) -> Result<FeSett
         )?,
         press_time: q(&f.press_time, "press_time")?,
         elastic_reference: f.elastic_reference.unwrap_or(false),
+        contact_friction: q(&f.contact_friction, "contact_friction")?,
     })
 }
 

@@ -123,6 +123,7 @@ pub struct RawFeNumerics {
     pub steps_per_pitch: Option<PerLevel>,
     pub press_time: Option<RawQuantity>,
     pub elastic_reference: Option<bool>,
+    pub contact_friction: Option<RawQuantity>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]

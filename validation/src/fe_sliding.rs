@@ -8,7 +8,7 @@
 //! rigid seal (§1.8.3, [`seal_level`]).
 
 use rayon::prelude::*;
-use skid_solver::fe::contact::{FieldCell, Obstacle, ProfileCell};
+use skid_solver::fe::contact::{Coulomb, FieldCell, Obstacle, ProfileCell};
 use skid_solver::fe::sliding::{friction, sliding_times, Friction};
 use skid_solver::fe::test_problems::{
     pressure_loaded, sliding_cell, sliding_cell_3d, sliding_cell_3d_over, sliding_cell_over,
@@ -275,6 +275,14 @@ pub fn run(
                 // The pavement starts slightly into the rubber: contact holds the plate from
                 // the first step.
                 let mut cell = pressure_loaded(build(law), pressure, f.press_time, pave.pre_contact());
+                if let (true, Some(c)) = (f.contact_friction > 0.0, cell.contact.as_mut()) {
+                    // ε_T = ε_N: the tangential penalty scaled to the rubber as the normal
+                    // one (docs/models/fe.md, "Coulomb friction")
+                    c.coulomb = Some(Coulomb {
+                        coefficient: f.contact_friction,
+                        penalty: c.penalty,
+                    });
+                }
                 if let (Some(level), Some(c)) =
                     (seal_level(scene, pave.bottom()), cell.contact.as_mut())
                 {
@@ -378,7 +386,10 @@ pub fn files(points: &[SlidingPoint], prefix: &str) -> Vec<(String, String)> {
         .collect()
 }
 
-/// `fe.csv`, one row per speed (the columns; `mu_difference` last, when the scene
+/// `fe.csv`, one row per speed (the columns; then `interface_dissipated_j`, the
+/// energy Coulomb friction dissipates at the contact in the window — 0 frictionless — and
+/// `mu_hysteresis`, the rubber's viscous part of `mu_energy`, always written so that a sweep
+/// over `numerics.fe.contact_friction` keeps one layout; `mu_difference` last, when the scene
 /// asked for the elastic reference run).
 pub fn table(points: &[SlidingPoint]) -> Table {
     let difference = points.iter().any(|p| p.mu_difference.is_some());
@@ -395,6 +406,8 @@ pub fn table(points: &[SlidingPoint]) -> Table {
         "energy_balance_error",
         "contact_area_ratio",
         "newton_iterations",
+        "interface_dissipated_j",
+        "mu_hysteresis",
     ];
     if difference {
         columns.push("mu_difference");
@@ -416,6 +429,8 @@ pub fn table(points: &[SlidingPoint]) -> Table {
             p.energy_balance_error.into(),
             p.contact_area_ratio.into(),
             p.newton_iterations.into(),
+            f.interface_dissipated.into(),
+            (f.dissipated / (f.distance * f.normal_force)).into(),
         ];
         if difference {
             row.push(

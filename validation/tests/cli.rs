@@ -986,6 +986,52 @@ fn fe_elastic_reference_difference_is_the_drive_friction() {
     }
 }
 
+/// Coulomb friction at the FE contact (`numerics.fe.contact_friction`, issue #7), swept 0 →
+/// 0.3 on the `fe-sliding-2d` cell at ci: one fe.csv layout for both points; in every row
+/// μ_E is the rubber's part (`mu_hysteresis`) plus the interface's dissipation over l_s·F_N
+/// (to round-off); frictionless, the interface dissipates nothing; with μ_c = 0.3 the mean
+/// tangential force rises by at least 0.25·F_N at every speed — the slipping traction is
+/// μ_c F_N along the contact tangent (0.309–0.314 measured: its x-component on the sloped
+/// caps, plus the rubber's changed deformation); the bound fails if friction were lost,
+/// halved or applied to the normal force only.
+#[test]
+fn fe_contact_friction_sweeps_with_one_layout() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/fe-sliding-2d.yaml"),
+    )
+    .unwrap()
+    .replace("name: fe-sliding-2d", "name: fe-friction-sweep");
+    let scene = format!("{base}sweep:\n  path: numerics.fe.contact_friction\n  values: [0, 0.3]\n");
+    std::fs::write(dir.path().join("s.yaml"), scene).unwrap();
+    let o = run_in(
+        dir.path(),
+        &["run", "s.yaml", "--level", "ci", "--out", "o", "--quiet"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut r = csv::Reader::from_path(dir.path().join("o/fe-friction-sweep/fe.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    let mut by_mu: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    for rec in r.records() {
+        let rec = rec.unwrap();
+        let num = |name: &str| rec[col(name)].parse::<f64>().unwrap();
+        let per_load = num("sliding_distance_m") * num("normal_force_n");
+        let split = num("mu_hysteresis") + num("interface_dissipated_j") / per_load;
+        assert!((num("mu_energy") - split).abs() <= 1e-12 * split.abs());
+        let mu_c = rec[col("numerics_fe_contact_friction")].to_owned();
+        if mu_c == "0" {
+            assert_eq!(num("interface_dissipated_j"), 0.0);
+        }
+        by_mu.entry(mu_c).or_default().push(num("mu_force"));
+    }
+    let (dry, rubbing) = (&by_mu["0"], &by_mu["0.3"]);
+    assert_eq!((dry.len(), rubbing.len()), (3, 3));
+    for (a, b) in dry.iter().zip(rubbing) {
+        assert!(b - a > 0.25, "μ_F {a} frictionless, {b} at μ_c = 0.3");
+    }
+}
+
 /// A canonical scene name is not shadowed by a directory of the same name — running
 /// `skid run wet-inclined-pad` again from inside an output folder, which holds
 /// `wet-inclined-pad/` from the last run, must run the scene (it failed with "Is a

@@ -1,4 +1,4 @@
-//! Frictionless contact of the rubber with a rigid surface (dissertation §1.8.2.3,
+//! Contact of the rubber with a rigid surface (dissertation §1.8.2.3,
 //! §2.2.4.3.1): node-to-surface, augmented Lagrangian.
 //!
 //! The rigid surface is a height field z = r(x − s(t)) + s_z(t) below the rubber (its
@@ -12,6 +12,10 @@
 //! (active nodes). After each converged Newton solve, $\lambda_{k+1} = t$ (Uzawa); the
 //! loop ends when the largest penetration is below the tolerance (Bertsekas 1982;
 //! Laursen 2002, *Computational Contact and Impact Mechanics*, §5.4).
+//!
+//! Optional Coulomb friction ([`Coulomb`]) adds a tangential traction in the surface's
+//! tangent plane, regularised stick and return-mapped slip, with its history
+//! ([`SlipState`]) committed per step.
 
 /// A rigid surface shape, heights relative to its reference top (m).
 #[derive(Debug, Clone, PartialEq)]
@@ -409,6 +413,54 @@ impl Obstacle {
     }
 }
 
+/// Coulomb friction between the rubber and the rigid surface (optional: the dissertation
+/// computes hysteresis alone, frictionless, §1.8.2.3). The tangential traction $T$ of a
+/// contact node lies in the surface's tangent plane; stick is regularised by a tangential
+/// penalty and slip obeys $\lvert T\rvert \le \mu_c F_N$, by the return mapping of
+/// elastoplasticity (Wriggers 2006, *Computational Contact Mechanics*, 2nd ed., §5.2.2;
+/// Laursen 2002, §5.3): with $P = I - nn^T$ the tangent-plane projection at the node,
+/// $A$ the surface point the node sat on at the end of the last step (moved with the
+/// surface) and $T_n$ the committed traction,
+/// $$T^{tr} = P\,\bigl(T_n - \varepsilon_T (x - A)\bigr),\qquad
+/// T = \begin{cases} T^{tr} & \lvert T^{tr}\rvert \le g \\
+/// g\,T^{tr}/\lvert T^{tr}\rvert & \text{else} \end{cases},\qquad g = \mu_c F_N,$$
+/// $F_N = t_N\lvert\nabla\phi\rvert$ the node's normal force. A slipping step dissipates
+/// the plastic slip $(\lvert T^{tr}\rvert - g)/\varepsilon_T$ times the traction averaged
+/// over the step, $\tfrac12(g + PT_n\cdot e)$, $e = T^{tr}/\lvert T^{tr}\rvert$: the
+/// trapezoidal rule, as the drive's and the rubber's work are integrated (with the traction
+/// at the step's end alone the drive-work balance converged at first order only).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coulomb {
+    /// Friction coefficient μ_c (–).
+    pub coefficient: f64,
+    /// Tangential penalty ε_T (N/m per node; per metre of thickness in 2-D).
+    pub penalty: f64,
+}
+
+/// The committed tangential state of one contact node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlipState {
+    /// The surface point the node sat on, in the surface's own frame (x, y; m).
+    pub anchor: [f64; 2],
+    /// Its tangential traction on the rubber (N, the node's dofs, height last).
+    pub traction: [f64; 3],
+}
+
+/// A contact node's friction at a trial position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlipResponse {
+    /// Friction force on the rubber node (N).
+    pub force: [f64; 3],
+    /// Its derivative ∂T_i/∂x_k (N/m; not symmetric while slipping).
+    pub derivative: [[f64; 3]; 3],
+    /// The state to commit if the step is accepted.
+    pub state: SlipState,
+    /// Energy the interface dissipates over the step (J; per metre in 2-D).
+    pub dissipated: f64,
+    /// Whether the node slips.
+    pub slipping: bool,
+}
+
 /// Contact of a set of rubber nodes with a moving rigid surface.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Contact {
@@ -423,6 +475,8 @@ pub struct Contact {
     pub tolerance: f64,
     /// Uzawa (multiplier) updates per step before giving up (default: 30).
     pub max_updates: usize,
+    /// Coulomb friction, if any (default: none — frictionless, as the dissertation).
+    pub coulomb: Option<Coulomb>,
 }
 
 impl Contact {
@@ -478,11 +532,219 @@ impl Contact {
         }
         (phi, grad, hess)
     }
+
+    /// The slip state of a node at `x` sitting where it is at time t, with no traction
+    /// (the state a node starts with, and returns to whenever it loses contact).
+    pub fn rest_state(&self, x: [f64; 3], dim: usize, t: f64) -> SlipState {
+        let s = self.offset(t);
+        SlipState {
+            anchor: [x[0] - s[0], if dim == 3 { x[1] - s[1] } else { 0.0 }],
+            traction: [0.0; 3],
+        }
+    }
+
+    /// Coulomb friction of a node at `x` (time t, Uzawa multiplier λ of its normal
+    /// contact) from its committed state: the traction of [`Coulomb`] and its exact
+    /// derivative. With $G = \nabla\phi$, $m = \lvert G\rvert$, $n = G/m$:
+    /// $\partial n/\partial x = (I - nn^T)\nabla^2\phi/m$; with $v = T_n - \varepsilon_T(x - A)$,
+    /// $\partial T^{tr}/\partial x = -\varepsilon_T P - (n\cdot v)\,\partial n/\partial x - n\,(v^T\partial n/\partial x)$;
+    /// $\partial g/\partial x = \mu_c(-\varepsilon m G + t_N\nabla^2\phi\, n)$ (active: $t_N = \lambda - \varepsilon\phi$);
+    /// slipping, with $e = T^{tr}/\lvert T^{tr}\rvert$,
+    /// $\partial T/\partial x = e\,(\partial g/\partial x)^T + (g/\lvert T^{tr}\rvert)(I - ee^T)\,\partial T^{tr}/\partial x$.
+    /// `None` without friction.
+    #[allow(non_snake_case)]
+    pub fn slip(
+        &self,
+        x: [f64; 3],
+        dim: usize,
+        t: f64,
+        multiplier: f64,
+        committed: &SlipState,
+    ) -> Option<SlipResponse> {
+        let coulomb = self.coulomb?;
+        let (phi, G, H) = self.gap(x, dim, t);
+        let t_n = multiplier - self.penalty * phi;
+        let rest = SlipResponse {
+            force: [0.0; 3],
+            derivative: [[0.0; 3]; 3],
+            state: self.rest_state(x, dim, t),
+            dissipated: 0.0,
+            slipping: false,
+        };
+        if !(t_n > 0.0) || coulomb.coefficient <= 0.0 {
+            return Some(rest);
+        }
+        let d = dim;
+        let m = (0..d).map(|i| G[i] * G[i]).sum::<f64>().sqrt();
+        let n: Vec<f64> = (0..d).map(|i| G[i] / m).collect();
+        // ∂n/∂x = (I − nnᵀ) H / m
+        let mut dn = [[0.0; 3]; 3];
+        for i in 0..d {
+            for k in 0..d {
+                dn[i][k] = (0..d)
+                    .map(|j| ((i == j) as u8 as f64 - n[i] * n[j]) * H[j][k])
+                    .sum::<f64>()
+                    / m;
+            }
+        }
+        // the anchor point at time t: the surface point of the committed position
+        let s = self.offset(t);
+        let a = committed.anchor;
+        let r = self.obstacle.at(a[0], a[1]).height;
+        let mut anchor = [0.0; 3];
+        anchor[0] = a[0] + s[0];
+        if d == 3 {
+            anchor[1] = a[1] + s[1];
+        }
+        anchor[d - 1] = r + s[2];
+        let eps_t = coulomb.penalty;
+        let v: Vec<f64> = (0..d)
+            .map(|i| committed.traction[i] - eps_t * (x[i] - anchor[i]))
+            .collect();
+        let nv: f64 = (0..d).map(|i| n[i] * v[i]).sum();
+        let nt: f64 = (0..d).map(|i| n[i] * committed.traction[i]).sum();
+        let mut trial = [0.0; 3];
+        let mut j_trial = [[0.0; 3]; 3];
+        for i in 0..d {
+            trial[i] = v[i] - n[i] * nv;
+            for k in 0..d {
+                let vdn: f64 = (0..d).map(|j| v[j] * dn[j][k]).sum();
+                let p = (i == k) as u8 as f64 - n[i] * n[k];
+                j_trial[i][k] = -eps_t * p - nv * dn[i][k] - n[i] * vdn;
+            }
+        }
+        let norm = (0..d).map(|i| trial[i] * trial[i]).sum::<f64>().sqrt();
+        let g = coulomb.coefficient * t_n * m;
+        let mut out = SlipResponse {
+            force: trial,
+            derivative: j_trial,
+            state: SlipState {
+                anchor: rest.state.anchor,
+                traction: trial,
+            },
+            dissipated: 0.0,
+            slipping: false,
+        };
+        if norm > g {
+            // ∂g/∂x = μ_c(−ε m G + t_N H n)
+            let dg: Vec<f64> = (0..d)
+                .map(|k| {
+                    coulomb.coefficient
+                        * (-self.penalty * m * G[k]
+                            + t_n * (0..d).map(|j| H[k][j] * n[j]).sum::<f64>())
+                })
+                .collect();
+            let e: Vec<f64> = (0..d).map(|i| trial[i] / norm).collect();
+            for i in 0..d {
+                out.force[i] = g * e[i];
+                for k in 0..d {
+                    let proj: f64 = (0..d)
+                        .map(|j| ((i == j) as u8 as f64 - e[i] * e[j]) * j_trial[j][k])
+                        .sum();
+                    out.derivative[i][k] = e[i] * dg[k] + g / norm * proj;
+                }
+            }
+            out.state.traction = out.force;
+            // the plastic slip (|T_tr| − g)/ε_T against −e, times the traction averaged over
+            // the step (trapezoidal, as the drive's and the rubber's work): ½(g + P T_n·e)
+            let old_along: f64 = (0..d)
+                .map(|i| (committed.traction[i] - n[i] * nt) * e[i])
+                .sum();
+            out.dissipated = 0.5 * (g + old_along) * (norm - g) / eps_t;
+            out.slipping = true;
+        }
+        Some(out)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A contact on `obstacle` moved by (1e-4, −5e-5, 2e-5) m at t = 1, with friction μ_c = 0.4.
+    fn rubbing(obstacle: Obstacle) -> Contact {
+        Contact {
+            nodes: vec![0],
+            obstacle,
+            motion: vec![[0.0, 0.0, 0.0, 0.0], [1.0, 1e-4, -5e-5, 2e-5]],
+            penalty: 2e5,
+            tolerance: 1e-9,
+            max_updates: 30,
+            coulomb: Some(Coulomb {
+                coefficient: 0.4,
+                penalty: 3e5,
+            }),
+        }
+    }
+
+    /// The friction force's derivative against central differences (h = 1e-9 m: O(h²)
+    /// truncation on curvatures ≈ 1e2 /m, round-off ≈ ε·|T|/h ≈ 1e-6 N/m; bound 1e-4 of the
+    /// penalty), sticking and slipping, on a curved surface in 3-D and a profile in 2-D; the
+    /// traction lies in the tangent plane and never exceeds μ_c F_N.
+    #[test]
+    fn slip_derivative_matches_differences() {
+        let cases = [
+            (
+                rubbing(Obstacle::Sphere {
+                    radius: 0.01,
+                    centre: [0.002, 0.001],
+                }),
+                3,
+            ),
+            (
+                rubbing(Obstacle::profile(
+                    1e-3,
+                    (0..20).map(|i| (i as f64 * 0.7).sin() * 1e-3).collect(),
+                    false,
+                )),
+                2,
+            ),
+        ];
+        for (c, dim) in &cases {
+            let dim = *dim;
+            let t = 1.0;
+            // a point 1 µm into the surface, 3 mm from the centre
+            let mut x = [3.1e-3, if dim == 3 { 0.7e-3 } else { 0.0 }, 0.0];
+            let s = c.offset(t);
+            let r = c.obstacle.at(x[0] - s[0], x[1] - s[1]).height;
+            x[dim - 1] = r + s[2] - 1e-6;
+            let lambda = 0.5;
+            let mut seen = [false; 2];
+            for shift in [1e-8, 3e-7, 2e-6, 4e-5] {
+                let mut committed = c.rest_state([x[0] - shift, x[1] + 0.5 * shift, x[2]], dim, t);
+                committed.traction = [0.02, -0.01, 0.015];
+                let resp = c.slip(x, dim, t, lambda, &committed).unwrap();
+                seen[usize::from(resp.slipping)] = true;
+                let (phi, grad, _) = c.gap(x, dim, t);
+                let m = grad[..dim].iter().map(|g| g * g).sum::<f64>().sqrt();
+                let f_n = (lambda - c.penalty * phi) * m;
+                let size = resp.force[..dim].iter().map(|v| v * v).sum::<f64>().sqrt();
+                assert!(size <= 0.4 * f_n * (1.0 + 1e-12), "{size} > μ F_N");
+                let normal: f64 = (0..dim).map(|i| resp.force[i] * grad[i]).sum::<f64>() / m;
+                assert!(normal.abs() <= 1e-12 * (1.0 + size), "normal part {normal}");
+                let h = 1e-9;
+                for k in 0..dim {
+                    let (mut xp, mut xm) = (x, x);
+                    xp[k] += h;
+                    xm[k] -= h;
+                    let fp = c.slip(xp, dim, t, lambda, &committed).unwrap().force;
+                    let fm = c.slip(xm, dim, t, lambda, &committed).unwrap().force;
+                    for i in 0..dim {
+                        let fd = (fp[i] - fm[i]) / (2.0 * h);
+                        assert!(
+                            (fd - resp.derivative[i][k]).abs() < 1e-4 * c.penalty,
+                            "dim {dim} shift {shift:e}: ∂T{i}/∂x{k} {} vs {fd}",
+                            resp.derivative[i][k]
+                        );
+                    }
+                }
+            }
+            assert!(
+                seen[0] && seen[1],
+                "dim {dim}: both stick and slip exercised"
+            );
+        }
+    }
 
     /// The periodic field spline interpolates its samples, is periodic in both directions,
     /// has the gradient and Hessian of its height (central differences), and reproduces a

@@ -141,6 +141,7 @@ pub fn tire_section(
         penalty: Contact::auto_penalty(tread.instantaneous_shear_modulus(), h, 2, 1.0),
         tolerance: 1e-3 * pre,
         max_updates: 30,
+        coulomb: None,
     };
     let problem = FeProblem {
         mesh,

@@ -12,7 +12,7 @@ use faer::sparse::{Pair, SymbolicSparseColMat};
 use rayon::prelude::*;
 
 use super::constitutive::Law;
-use super::contact::Contact;
+use super::contact::{Contact, SlipState};
 use super::element::{evaluate, ElementResult, ElementState, Geometry, Volumetric};
 use super::error::FeError;
 use super::mesh::Mesh;
@@ -148,6 +148,15 @@ pub struct Assembly {
     pub contact_force: Vec<f64>,
     /// Follower-pressure force at every dof (N; empty without pressure loads).
     pub pressure_force: Vec<f64>,
+    /// Per contact node, with Coulomb friction: the slip state to commit with this
+    /// assembly (empty without friction).
+    pub slip: Vec<SlipState>,
+    /// Energy the frictional interface dissipates over the step to this assembly (J).
+    pub interface_dissipated: f64,
+    /// The tangent's antisymmetric part (slipping friction): (row, column, a) adds a at
+    /// (row, column) and −a at (column, row) of the free equations, row > column; the
+    /// lower-triangle `values` hold the symmetric part.
+    pub unsymmetric: Vec<(usize, usize, f64)>,
 }
 
 impl Assembly {
@@ -167,6 +176,8 @@ impl Assembly {
 #[derive(Debug, Clone, Copy)]
 pub struct ContactInput<'a> {
     pub multipliers: &'a [f64],
+    /// Committed slip state per contact node (Coulomb friction; empty: frictionless).
+    pub slip: &'a [SlipState],
     pub time: f64,
     pub load_time: Option<f64>,
 }
@@ -507,6 +518,7 @@ impl Model {
                 zeros = vec![0.0; c.nodes.len()];
                 Some(ContactInput {
                     multipliers: &zeros,
+                    slip: &[],
                     time: 0.0,
                     load_time: None,
                 })
@@ -546,6 +558,9 @@ impl Model {
             contact: Vec::new(),
             contact_force: Vec::new(),
             pressure_force: Vec::new(),
+            slip: Vec::new(),
+            interface_dissipated: 0.0,
+            unsymmetric: Vec::new(),
         };
         if tangent {
             a.values.reserve(self.kept.iter().map(|k| k.len()).sum());
@@ -633,14 +648,48 @@ impl Model {
                         a.residual[eq] -= t * grad[i];
                     }
                 }
+                // Coulomb friction: T on the rubber, tangent −∂T/∂x split into its
+                // symmetric part (the pattern's lower triangle) and antisymmetric part.
+                let slip = match ci.slip.get(j) {
+                    Some(committed) => c.slip(x, dim, ci.time, ci.multipliers[j], committed),
+                    None => None,
+                };
+                if let Some(sr) = &slip {
+                    a.slip.push(sr.state);
+                    a.interface_dissipated += sr.dissipated;
+                    for i in 0..dim {
+                        let g = node * dim + i;
+                        a.contact_force[g] += sr.force[i];
+                        if let DofKind::Free(eq) = self.dofs[g] {
+                            a.residual[eq] -= sr.force[i];
+                        }
+                    }
+                    if tangent {
+                        for &(i, k) in &self.contact_kept[j] {
+                            let (DofKind::Free(ei), DofKind::Free(ek)) =
+                                (self.dofs[node * dim + i], self.dofs[node * dim + k])
+                            else {
+                                continue;
+                            };
+                            let skew = -0.5 * (sr.derivative[i][k] - sr.derivative[k][i]);
+                            if ei > ek && skew != 0.0 {
+                                a.unsymmetric.push((ei, ek, skew));
+                            }
+                        }
+                    }
+                }
                 if tangent {
                     let active = t > 0.0;
                     a.values.extend(self.contact_kept[j].iter().map(|&(i, k)| {
-                        if active {
+                        let normal = if active {
                             c.penalty * grad[i] * grad[k] - t * hess[i][k]
                         } else {
                             0.0
-                        }
+                        };
+                        let tangential = slip
+                            .as_ref()
+                            .map_or(0.0, |sr| -0.5 * (sr.derivative[i][k] + sr.derivative[k][i]));
+                        normal + tangential
                     }));
                 }
             }

@@ -27,6 +27,7 @@ use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMat, SparseColMatRef};
 use faer::{Conj, Mat, Side};
 
+use super::contact::SlipState;
 use super::element::ElementState;
 use super::error::FeError;
 use super::model::{Assembly, ContactInput, DofKind, Model};
@@ -79,6 +80,8 @@ pub struct StepRecord {
     pub dissipated: f64,
     /// Ogden–Roxburgh damage energy (J).
     pub mullins: f64,
+    /// Energy dissipated by Coulomb friction at the contact so far (J; 0 frictionless).
+    pub interface_dissipated: f64,
     /// Total contact force on the rubber (N), its active nodes, the largest penetration
     /// (m) and the Uzawa updates this step needed.
     pub contact_force: [f64; 3],
@@ -235,6 +238,20 @@ impl<'m> LinearSolver<'m> {
         step: usize,
         it: usize,
     ) -> Result<Factorization<'_>, FeError> {
+        self.factorize_unsymmetric(values, &[], step, it)
+    }
+
+    /// Numeric factorisation of a tangent with the symmetric part `values` (lower
+    /// triangle, the pattern's order) and the antisymmetric entries `skew` of
+    /// [`Assembly::unsymmetric`] (slipping friction): sparse LU of the full matrix when
+    /// `skew` is not empty, else as [`LinearSolver::factorize`].
+    pub fn factorize_unsymmetric(
+        &mut self,
+        values: &[f64],
+        skew: &[(usize, usize, f64)],
+        step: usize,
+        it: usize,
+    ) -> Result<Factorization<'_>, FeError> {
         let sing = |reason: String| FeError::Singular {
             step,
             iteration: it,
@@ -251,18 +268,19 @@ impl<'m> LinearSolver<'m> {
         crate::sparse::scatter(&self.model.slots, values, &mut self.lower_values);
         let lower = SparseColMatRef::new(self.model.symbolic.as_ref(), &self.lower_values);
         let par = faer::get_global_parallelism();
-        if self
-            .llt
-            .factorize_numeric_llt(
-                &mut self.factor_values,
-                lower,
-                Side::Lower,
-                Default::default(),
-                par,
-                MemStack::new(&mut self.scratch),
-                Default::default(),
-            )
-            .is_ok()
+        if skew.is_empty()
+            && self
+                .llt
+                .factorize_numeric_llt(
+                    &mut self.factor_values,
+                    lower,
+                    Side::Lower,
+                    Default::default(),
+                    par,
+                    MemStack::new(&mut self.scratch),
+                    Default::default(),
+                )
+                .is_ok()
         {
             return Ok(Factorization::Cholesky(&self.llt, &self.factor_values));
         }
@@ -279,6 +297,11 @@ impl<'m> LinearSolver<'m> {
                 }
             }
         }
+        // duplicates are summed: the skew entries sit on pattern positions (node blocks)
+        for &(r, c, a) in skew {
+            trip.push(faer::sparse::Triplet::new(r, c, a));
+            trip.push(faer::sparse::Triplet::new(c, r, -a));
+        }
         let full = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trip)
             .map_err(|e| sing(format!("{e:?}")))?;
         if self.lu.is_none() {
@@ -294,12 +317,14 @@ impl<'m> LinearSolver<'m> {
     /// Factorise and solve; a non-finite solution is a singular tangent.
     fn solve(
         &mut self,
-        values: &[f64],
+        a: &Assembly,
         b: &[f64],
         step: usize,
         it: usize,
     ) -> Result<Vec<f64>, FeError> {
-        let x = self.factorize(values, step, it)?.solve(b);
+        let x = self
+            .factorize_unsymmetric(&a.values, &a.unsymmetric, step, it)?
+            .solve(b);
         if x.iter().any(|v| !v.is_finite()) {
             return Err(FeError::Singular {
                 step,
@@ -351,6 +376,16 @@ pub fn solve_observed(
     let f0 = model.loads_at(0.0);
     let n_contact = model.problem.contact.as_ref().map_or(0, |c| c.nodes.len());
     let mut lambda = vec![0.0; n_contact];
+    // Coulomb friction's history: every contact node starts at rest where it is.
+    let mut slip: Vec<SlipState> = match &model.problem.contact {
+        Some(c) if c.coulomb.is_some() => c
+            .nodes
+            .iter()
+            .map(|&n| c.rest_state(model.problem.mesh.nodes[n], dim, 0.0))
+            .collect(),
+        _ => Vec::new(),
+    };
+    let mut interface_dissipated = 0.0;
     let mut last = model.assemble_with(
         &u,
         &states,
@@ -360,6 +395,7 @@ pub fn solve_observed(
         &f0,
         Some(ContactInput {
             multipliers: &lambda,
+            slip: &slip,
             time: 0.0,
             load_time: Some(0.0),
         }),
@@ -379,7 +415,17 @@ pub fn solve_observed(
         while t < target - 1e-14 * target.abs().max(1.0) {
             let t_new = (t + dt).min(target);
             let h = t_new - t;
-            match step(model, numerics, &mut linear, &u, &states, &lambda, t, h, k) {
+            match step(
+                model,
+                numerics,
+                &mut linear,
+                &u,
+                &states,
+                (&lambda, &slip),
+                t,
+                h,
+                k,
+            ) {
                 Ok((u_new, a, history, lambda_new, updates)) => {
                     let up_old = model.prescribed_at(t);
                     let up_new = model.prescribed_at(t_new);
@@ -407,6 +453,10 @@ pub fn solve_observed(
                         }
                     }
                     lambda = lambda_new;
+                    if !slip.is_empty() {
+                        slip.clone_from(&a.slip);
+                        interface_dissipated += a.interface_dissipated;
+                    }
                     w_int += a.work;
                     u = u_new;
                     t = t_new;
@@ -439,6 +489,7 @@ pub fn solve_observed(
                             stored: a.stored,
                             dissipated: a.dissipated,
                             mullins: a.mullins,
+                            interface_dissipated,
                         });
                     }
                     last = a;
@@ -494,7 +545,7 @@ fn step(
     linear: &mut LinearSolver,
     u0: &[f64],
     states: &[ElementState],
-    lambda0: &[f64],
+    (lambda0, slip): (&[f64], &[SlipState]),
     t: f64,
     h: f64,
     k: usize,
@@ -515,6 +566,7 @@ fn step(
         &f_ext,
         Some(ContactInput {
             multipliers: &lambda,
+            slip,
             time: t,
             load_time: Some(t + h),
         }),
@@ -525,7 +577,7 @@ fn step(
         .zip(&a0.coupling)
         .map(|(r, c)| -(r + c))
         .collect();
-    let du = linear.solve(&a0.values, &rhs, k, 0)?;
+    let du = linear.solve(&a0, &rhs, k, 0)?;
     let mut u = u0.to_vec();
     for (g, kind) in model.dofs.iter().enumerate() {
         if let DofKind::Prescribed(_) = kind {
@@ -546,12 +598,27 @@ fn step(
                     u[g] = up_new[g];
                 }
             }
-            let mut field = vec![0.0; mesh.nodes.len()];
-            for (&n, l) in c.nodes.iter().zip(&lambda) {
-                field[n] = *l;
+            // A material point on the periodic seam is two contact nodes (slave and master
+            // copies) sharing one dof, each carrying part of its force: carry the point's
+            // whole force (a smooth field, the same at both copies) and share it out again
+            // — carried copy by copy, half a seam force landed on an interior node.
+            let mut master: Vec<usize> = (0..mesh.nodes.len()).collect();
+            for &(s, m) in &model.problem.periodic {
+                master[s] = m;
             }
+            let mut point = vec![0.0; mesh.nodes.len()];
+            let mut copies = vec![0usize; mesh.nodes.len()];
+            for (&n, l) in c.nodes.iter().zip(&lambda) {
+                point[master[n]] += *l;
+                copies[master[n]] += 1;
+            }
+            let field: Vec<f64> = (0..mesh.nodes.len()).map(|n| point[master[n]]).collect();
             let carried = mesh.carry_along_x(&field, 1, ds);
-            lambda = c.nodes.iter().map(|&n| carried[n]).collect();
+            lambda = c
+                .nodes
+                .iter()
+                .map(|&n| carried[n] / copies[master[n]] as f64)
+                .collect();
         }
     }
     let mut history = Vec::new();
@@ -569,7 +636,7 @@ fn step(
             linear,
             u,
             states,
-            &lambda,
+            (&lambda, slip),
             &f_ext,
             t + h,
             h,
@@ -605,7 +672,7 @@ fn newton(
     linear: &mut LinearSolver,
     mut u: Vec<f64>,
     states: &[ElementState],
-    lambda: &[f64],
+    (lambda, slip): (&[f64], &[SlipState]),
     f_ext: &[f64],
     time: f64,
     h: f64,
@@ -614,6 +681,7 @@ fn newton(
 ) -> Result<(Vec<f64>, Assembly), FeError> {
     let ci = ContactInput {
         multipliers: lambda,
+        slip,
         time,
         load_time: Some(time),
     };
@@ -644,7 +712,7 @@ fn newton(
             return Ok((u, a));
         }
         let rhs: Vec<f64> = a.residual.iter().map(|r| -r).collect();
-        let du = linear.solve(&a.values, &rhs, k, it)?;
+        let du = linear.solve(&a, &rhs, k, it)?;
         let r0 = norm(&a.residual);
         let mut alpha = 1.0;
         let mut accepted = None;

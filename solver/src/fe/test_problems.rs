@@ -387,6 +387,7 @@ pub fn hertz_cylinder(
         penalty,
         tolerance,
         max_updates: 30,
+        coulomb: None,
     };
     FeProblem {
         mesh,
@@ -503,6 +504,7 @@ fn periodic_cell(
         penalty: Contact::auto_penalty(law.instantaneous_shear_modulus(), h, dim, 1.0),
         tolerance: 1e-5 * indentation,
         max_updates: 30,
+        coulomb: None,
     };
     FeProblem {
         mesh,
@@ -585,6 +587,38 @@ pub fn sliding_cell_over(
         speed,
         slide,
     )
+}
+
+/// Geometry of [`coulomb_strip`]: cell length = height (m), plate pressure (Pa), sliding
+/// speed (m/s), press time (s), Mooney–Rivlin C10, C01 (Pa) and bulk modulus (Pa).
+pub const COULOMB_STRIP: [f64; 7] = [2e-3, 0.2e6, 1.0, 1e-3, 0.5e6, 0.1e6, 1.2e9];
+
+/// Coulomb friction's test cell: a periodic elastic (Mooney–Rivlin, [`COULOMB_STRIP`]) strip
+/// 2 × 2 mm of 10 × 4 Q4 (graded ×4 towards its contact face), its top a rigid plate pressed
+/// at 0.2 MPa ([`pressure_loaded`], 1 µm pre-contact) over 1 ms onto a *flat* rigid surface
+/// with friction coefficient `coefficient` (ε_T = ε_N), which then slides two cell lengths
+/// at 1 m/s. The strip shears uniformly until the interface slips at μ_c p.
+pub fn coulomb_strip(coefficient: f64) -> FeProblem {
+    let [length, pressure, speed, t_press, c10, c01, bulk] = COULOMB_STRIP;
+    let cell = sliding_cell_over(
+        Law::hyperelastic(c10, c01, bulk),
+        super::contact::Obstacle::Flat,
+        length,
+        length,
+        [10, 4],
+        0.0,
+        t_press,
+        speed,
+        2.0 * length,
+    );
+    let mut cell = pressure_loaded(cell, pressure, t_press, 1e-6);
+    if let Some(c) = cell.contact.as_mut() {
+        c.coulomb = Some(super::contact::Coulomb {
+            coefficient,
+            penalty: c.penalty,
+        });
+    }
+    cell
 }
 
 /// Turn a sliding cell ([`sliding_cell`], [`sliding_cell_3d`]) into its pressure-controlled

@@ -524,7 +524,7 @@ fn water_seal_reduces_friction() -> Result<f64, String> {
 fn slide(visco: bool, seal: Option<f64>, per: usize) -> Result<(Friction, f64), String> {
     let p4 = skid_solver::test_problems::prony4();
     let terms = if visco { p4.terms } else { Vec::new() };
-    slide_rubber(p4.e_inf, terms, 16.7, seal, per)
+    slide_rubber(p4.e_inf, terms, 16.7, seal, per, None)
 }
 
 /// The FE checks' nearly incompressible rubber: E∞ and Prony `terms` at ν∞ = 0.4995, as a
@@ -560,13 +560,15 @@ fn random_cell_surface(
     .map_err(|e| e.to_string())
 }
 
-/// [`slide`]'s cell with the rubber E∞ + `terms` (ν∞ = 0.4995) at `speed` (m/s).
+/// [`slide`]'s cell with the rubber E∞ + `terms` (ν∞ = 0.4995) at `speed` (m/s), with
+/// Coulomb friction μ_c = `coulomb` at the contact if given (ε_T = ε_N).
 fn slide_rubber(
     e_inf: f64,
     terms: Vec<skid_solver::material::PronyTerm>,
     speed: f64,
     seal: Option<f64>,
     per: usize,
+    coulomb: Option<f64>,
 ) -> Result<(Friction, f64), String> {
     let law = rubber_law(e_inf, terms)?;
     let (pitch, t_press, slide) = (2e-3, 1e-3, 3usize);
@@ -590,6 +592,12 @@ fn slide_rubber(
             level,
             rounding: crate::fe_sliding::SEAL_ROUNDING * 1e-3,
         };
+    }
+    if let (Some(mu), Some(c)) = (coulomb, p.contact.as_mut()) {
+        c.coulomb = Some(skid_solver::fe::contact::Coulomb {
+            coefficient: mu,
+            penalty: c.penalty,
+        });
     }
     let contact = p.contact.clone().ok_or("contact")?;
     let model = Model::new(p).map_err(|e| e.to_string())?;
@@ -673,7 +681,7 @@ fn sls_friction_peak() -> Result<f64, String> {
     for &xi in &x {
         let speed = 10f64.powf(xi) * a / tau;
         mu.push(
-            slide_rubber(3e6, terms.clone(), speed, None, 20)?
+            slide_rubber(3e6, terms.clone(), speed, None, 20, None)?
                 .0
                 .mu_force,
         );
@@ -939,6 +947,86 @@ fn pressure_plate() -> Result<f64, String> {
     Ok(rel(last.contact_force[1], pressure * pitch))
 }
 
+/// What the Coulomb strip ([`coulomb_strip`], μ_c = 0.3) measured: the relative errors of
+/// μ_F and μ_E against μ_c over the last cell length, the largest relative error of the
+/// tangential force against the stick closed form while the interface sticks, and the
+/// number of such steps.
+#[derive(Debug, Clone, Copy)]
+struct StripRun {
+    mu_force: f64,
+    mu_energy: f64,
+    stick: f64,
+    stick_steps: usize,
+}
+
+/// The Coulomb strip pressed, then slid in 0.01 mm steps to 0.4 mm (the strip shears, then
+/// slips at about 0.1 mm) and in 0.2 mm steps to two cell lengths. While it sticks, the strip
+/// in simple shear (a Mooney–Rivlin solid's shear stress is exactly 2(C10 + C01)γ: Treloar
+/// 1975, *The Physics of Rubber Elasticity*, 3rd ed., ch. 10) and the n contact nodes'
+/// tangential penalty springs act in series:
+/// $F_T = s \big/ \bigl(H/(G L) + 1/(n\,\varepsilon_T)\bigr)$, s the surface's travel. Cached.
+fn strip_run() -> Result<StripRun, String> {
+    use skid_solver::fe::test_problems::{coulomb_strip, COULOMB_STRIP};
+    use std::sync::OnceLock;
+    static RUN: OnceLock<Result<StripRun, String>> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let [length, pressure, speed, t_press, c10, c01, _] = COULOMB_STRIP;
+        let mu_c = 0.3;
+        let p = coulomb_strip(mu_c);
+        let contact = p.contact.clone().ok_or("contact")?;
+        let eps_t = contact.coulomb.ok_or("friction")?.penalty;
+        let n = contact.nodes.len() as f64;
+        let mut times = sliding_times(t_press, length, speed, 0, 1);
+        times.extend((1..=40).map(|i| t_press + i as f64 * 1e-5 / speed));
+        times.extend((1..=18).map(|i| t_press + (4e-4 + i as f64 * 2e-4) / speed));
+        let model = Model::new(p).map_err(|e| e.to_string())?;
+        let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
+        let f = friction(&sol, &contact, 2, length).ok_or("no sliding window")?;
+        let G = 2.0 * (c10 + c01);
+        let stiffness = 1.0 / (length / (G * length) + 1.0 / (n * eps_t));
+        let (mut stick, mut stick_steps) = (0.0f64, 0);
+        for w in sol.steps[9..].windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            if b.interface_dissipated > a.interface_dissipated {
+                continue;
+            }
+            let s = contact.offset(b.time)[0];
+            if s > 0.0 {
+                stick = stick.max(rel(b.contact_force[0], stiffness * s));
+                stick_steps += 1;
+            }
+        }
+        if f.normal_force <= 0.0
+            || (f.normal_force - pressure * length).abs() > 1e-6 * pressure * length
+        {
+            return Err(format!(
+                "normal force {} against p·L = {}",
+                f.normal_force,
+                pressure * length
+            ));
+        }
+        Ok(StripRun {
+            mu_force: rel(f.mu_force, mu_c),
+            mu_energy: rel(f.mu_energy, mu_c),
+            stick,
+            stick_steps,
+        })
+    })
+    .clone()
+}
+
+/// [`slide`]'s viscoelastic hemisphere cell with Coulomb friction μ_c = 0.3 at the contact,
+/// 40 steps per pitch: (friction, rubber energy-balance error). Cached.
+fn coulomb_hemispheres() -> Result<(Friction, f64), String> {
+    use std::sync::OnceLock;
+    static RUN: OnceLock<Result<(Friction, f64), String>> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let p4 = skid_solver::test_problems::prony4();
+        slide_rubber(p4.e_inf, p4.terms, 16.7, None, 40, Some(0.3))
+    })
+    .clone()
+}
+
 pub(super) fn checks() -> Vec<Check> {
     vec![
         Check { id: "fe.patch.q4_distorted", source: "patch test (Irons; Zienkiewicz & Taylor §10): affine F̄ on a distorted 4×4 Q4 mesh", tolerance: 1e-10, justification: "absolute displacement error over the 0.3 m motion: Newton to 1e-12 relative residual, then round-off", measure: || patch(Kind::Quad4) },
@@ -970,7 +1058,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.contact.penalty_independent", source: "converged augmented-Lagrangian contact force does not depend on the penalty (ε vs 10ε)", tolerance: 1e-3, justification: "both runs stop at penetration ≤ 1e-8 m of a 8e-5 m indentation: force differs by ≲ 1e-4", measure: || { let a = hertz_run(1.0)?; let b = hertz_run(10.0)?; Ok(rel(a.0, b.0)) } },
         Check { id: "fe.contact.pressure_plate", source: "rigid top plate (tied vertical dofs) under 165 kPa: contact force = p·A after pressing (§2.2.4.4)", tolerance: 1e-8, justification: "static equilibrium of the plate, satisfied to the 1e-9 Newton tolerance", measure: pressure_plate },
         Check { id: "fe.sliding.water_seal", source: "§1.8.3: water trapped in the valleys as a frictionless rigid seal, max(r, L), reduces hysteretic friction (Fig. 1.16): μ_F with water 0.095 mm below the cap tops / μ_F dry", tolerance: 0.5, justification: "the dissertation gives the direction and 'very significant' only, no values: at least a halving holds it (0.046 measured)", measure: water_seal_reduces_friction },
-        Check { id: "fe.sliding.elastic_limit", source: "§2.2.5: without viscoelasticity steady sliding dissipates nothing: |μ_F| of the elastic cell", tolerance: 1e-4, justification: "Newton (1e-9) and penetration (1e-5 of the indentation) tolerances leave a residual mean tangential force ≪ 1e-4·F_N (3.5e-9 measured)", measure: || sliding_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
+        Check { id: "fe.sliding.elastic_limit", source: "§2.2.5: without viscoelasticity steady sliding dissipates nothing: |μ_F| of the elastic cell", tolerance: 1e-4, justification: "Newton (1e-9) and penetration (1e-5 of the indentation) tolerances leave a residual mean tangential force ≪ 1e-4·F_N (1.5e-12 measured; 3.5e-9 before the transport predictor carried seam forces whole, session 9)", measure: || sliding_run(false).map(|r| r.0.mu_force.abs().max(r.0.mu_energy.abs())) },
         Check { id: "fe.sliding.energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T / F_N, last pitch", tolerance: 0.02, justification: "the issue's bound; they differ by the stored-energy change over the window and the O(Δs²) force average", measure: || sliding_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
         Check { id: "fe.sliding.drive_work_balance", source: "work of the drive ∫F_T ds = ΔE_diss + ΔE_stored over the last pitch", tolerance: 1e-2, justification: "drive work, trapezoidal in the sliding distance: 0.78 % at 20 steps/pitch, 0.59 % at 40, 0.25 % at 80; short of the issue's 1e-4", measure: || sliding_run(true).map(|r| rel(r.0.drive_work, r.0.dissipated + r.0.stored_change)) },
         Check { id: "fe.sliding.rubber_energy_balance", source: "W_ext (reactions + contact work on the rubber) = stored + dissipated, whole run", tolerance: 1e-3, justification: "trapezoidal work in time: O(Δt²), 1.3e-4 measured", measure: || sliding_run(true).map(|r| r.1) },
@@ -983,6 +1071,12 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.random_profile_energy_vs_force", source: "μ_E = ΔE_diss/(l_s F_N) (eqs. 1.7–1.8) against μ_F = mean F_T/F_N over the last period of the random-profile cell (fe-random-2d's pavement, synthetic rubber, 24 psi, 30 mph)", tolerance: 0.02, justification: "the issue's bound; at 8 steps per element crossing they differ by the O(Δs²) force average and the window's stored-energy change (1.7 % measured; 1.4 % at 16 steps per element, 5.8 % at 2)", measure: || profile_run(true).map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
         Check { id: "fe.sliding.random_profile_energy_balance", source: "W_ext = stored + dissipated over the whole random-profile sliding run (press and two periods)", tolerance: 1e-3, justification: "trapezoidal work in time: 1.7e-4 measured at 8 steps per element crossing, 2.4e-5 at 16", measure: || profile_run(true).map(|r| r.1) },
         Check { id: "fe.sliding.random_field_elastic_limit", source: "§2.2.5 on a 3-D random pavement (§2.2.3; Fig. 2.5's 3-D model): without viscoelasticity, steady sliding of a 3-D cell over one period of a periodic random height field (Gaussian, 0.2 mm rms, ℓ = 1 mm; tensor-product periodic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-3, justification: "a time-discretisation residue, second order: 3.0e-4 at 16 steps per period (the check's), 6.9e-5 at 32; a seam at either wrap or a wrong spline gradient would leave a force that does not fall with the step", measure: field_elastic_limit },
+        Check { id: "fe.friction.flat_force", source: "Coulomb's law in full slip (Wriggers 2006, Computational Contact Mechanics, §5.2): an elastic strip pressed at 0.2 MPa onto a flat rigid surface with μ_c = 0.3 and slid two lengths; |μ_F/μ_c − 1| over the last length", tolerance: 1e-6, justification: "every node slips, so the traction is μ_c·F_N to the Newton (1e-9) and Uzawa penetration (1e-3 of the 1 µm pre-contact) tolerances", measure: || strip_run().map(|r| r.mu_force) },
+        Check { id: "fe.friction.flat_energy", source: "the same run: μ_E = (viscous + interface dissipation)/(l_s F_N) against μ_c — the return mapping dissipates g·Δ per slipping step at constant g", tolerance: 1e-6, justification: "as fe.friction.flat_force; the elastic rubber dissipates nothing", measure: || strip_run().map(|r| r.mu_energy) },
+        Check { id: "fe.friction.stick_shear", source: "stick: the strip's simple shear (Mooney–Rivlin τ = 2(C10 + C01)γ exactly; Treloar 1975, ch. 10) in series with the n nodes' tangential penalty springs, F_T = s/(H/(GL) + 1/(nε_T)), while the interface sticks (0.01 mm steps); largest relative error", tolerance: 1e-3, justification: "the closed form ignores the plate pressure's pre-compression p/(K + 4G/3) ≈ 1.7e-4 of the height and its O(strain) change of the shear stiffness", measure: || strip_run().and_then(|r| if r.stick_steps >= 5 { Ok(r.stick) } else { Err(format!("only {} sticking steps", r.stick_steps)) }) },
+        Check { id: "fe.friction.energy_vs_force", source: "μ_E = (ΔE_diss + ΔE_interface)/(l_s F_N) against μ_F = mean F_T/F_N on the viscoelastic hemisphere cell of fe.sliding.energy_vs_force with μ_c = 0.3 at the contact", tolerance: 0.02, justification: "the issue's bound; they differ by the window's stored-energy change (0.62 % of the drive work) and the O(Δs²) force average: 3.2 %, 1.23 %, 0.78 %, 0.66 % at 20, 40 (the check's), 80, 160 steps per pitch", measure: || coulomb_hemispheres().map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
+        Check { id: "fe.friction.drive_work_balance", source: "work of the drive ∫F_T ds = ΔE_diss + ΔE_interface + ΔE_stored over the last pitch, the same cell with μ_c = 0.3, 40 steps per pitch", tolerance: 1e-2, justification: "trapezoidal drive work and interface dissipation, second order: 2.6e-2, 6.0e-3, 1.6e-3, 4.2e-4 at 20, 40 (the check's), 80, 160 steps per pitch (order 1.9)", measure: || coulomb_hemispheres().map(|r| rel(r.0.drive_work, r.0.dissipated + r.0.interface_dissipated + r.0.stored_change)) },
+        Check { id: "fe.friction.rubber_energy_balance", source: "W_ext (reactions + normal and frictional contact work on the rubber) = stored + dissipated, whole run, the same cell with μ_c = 0.3", tolerance: 1e-3, justification: "trapezoidal work in time: 6.3e-4, 1.3e-4, 2.9e-5, 5.9e-6 at 20, 40 (the check's), 80, 160 steps per pitch", measure: || coulomb_hemispheres().map(|r| r.1) },
         Check { id: "fe.energy.hyperelastic", source: "W_ext = Ψ for a hyperelastic path (λ = 1 → 3)", tolerance: 1e-6, justification: "trapezoidal work, 2000 steps: O(Δλ²)/12 ≈ 1e-7", measure: energy_hyperelastic },
     ]
 }
