@@ -47,11 +47,12 @@ fn bench(c: &mut Criterion) {
                 linear.factorize(&a.values, 0, 0).expect("factorisation");
             })
         });
-        let fac = linear.factorize(&a.values, 0, 0).expect("factorisation");
-        c.bench_function(&format!("fe/solve_{name}"), |b| {
-            b.iter(|| fac.solve(&a.residual))
-        });
-        drop(fac);
+        {
+            let fac = linear.factorize(&a.values, 0, 0).expect("factorisation");
+            c.bench_function(&format!("fe/solve_{name}"), |b| {
+                b.iter(|| fac.solve(&a.residual))
+            });
+        }
         c.bench_function(&format!("fe/newton_iteration_{name}"), |b| {
             b.iter(|| {
                 let a = model

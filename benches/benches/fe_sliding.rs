@@ -32,6 +32,14 @@ fn bench(c: &mut Criterion) {
             skid_validation::fe_sliding::run(&scene, &material, &surface).expect("sliding run")
         })
     });
+    // The same run with Coulomb friction μ_c = 0.3 at the contact (no target): the slipping
+    // tangent is unsymmetric, so every iteration factorises by sparse LU instead of Cholesky.
+    scene.numerics.fe.contact_friction = 0.3;
+    c.bench_function("fe/sliding_2d_full_one_speed_coulomb", |b| {
+        b.iter(|| {
+            skid_validation::fe_sliding::run(&scene, &material, &surface).expect("sliding run")
+        })
+    });
 }
 
 /// The tire footprint behind `numerics.hysteresis.pressure: fe` (issue #7, no target): the

@@ -21,6 +21,11 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
         "< 30 s (#7)",
     ),
     (
+        "fe_sliding_2d_full_one_speed_coulomb",
+        "FE: the same run with Coulomb friction μ_c = 0.3 at the contact (unsymmetric tangent, sparse LU)",
+        "— (no target)",
+    ),
+    (
         "texture_analyse_100m_profile_200k_points",
         "MPD + HDC + moments + fit of a 100 m profile at 0.5 mm",
         "< 50 ms (#3)",

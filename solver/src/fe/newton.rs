@@ -19,12 +19,14 @@
 //! which converges at O(Δt²) to stored + dissipated energy.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
 };
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
-use faer::sparse::{SparseColMat, SparseColMatRef};
+use faer::sparse::linalg::lu::{
+    factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Mat, Side};
 
 use super::contact::SlipState;
@@ -127,7 +129,7 @@ fn norm(v: &[f64]) -> f64 {
 pub struct LinearSolver<'m> {
     model: &'m Model,
     llt: SymbolicCholesky<usize>,
-    lu: Option<SymbolicLu<usize>>,
+    lu: Option<FullLu>,
     lower_values: Vec<f64>,
     factor_values: Vec<f64>,
     scratch: MemBuffer,
@@ -142,12 +144,73 @@ impl std::fmt::Debug for LinearSolver<'_> {
     }
 }
 
+/// The full (mirrored) pattern of the tangent for sparse LU — a tangent that is not positive
+/// definite, or one with an antisymmetric part (slipping friction) — built on first use and
+/// reused: the CSC structure, each lower-triangle value's two slots in it, the symbolic LU
+/// (supernodal: on the 2-D sliding cell faer's automatic choice, simplicial, spent half of a
+/// frictional run in the factorisation), the numeric LU's storage, values and scratch.
+struct FullLu {
+    symbolic: SymbolicSparseColMat<usize>,
+    /// Per lower-triangle CSC value: its slots at (i, j) and (j, i) (equal on the diagonal).
+    mirror: Vec<(u32, u32)>,
+    lu: SymbolicLu<usize>,
+    numeric: NumericLu<usize, f64>,
+    values: Vec<f64>,
+    scratch: MemBuffer,
+}
+
+impl FullLu {
+    fn new(lower: faer::sparse::SymbolicSparseColMatRef<'_, usize>) -> Result<FullLu, String> {
+        let n = lower.ncols();
+        let mut pairs = Vec::new();
+        for j in 0..n {
+            for &i in lower.row_idx_of_col_raw(j) {
+                pairs.push(Pair::new(i, j));
+                pairs.push(Pair::new(j, i));
+            }
+        }
+        let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
+            .map_err(|e| format!("{e:?}"))?;
+        let slots = crate::sparse::csc_slots(&symbolic, &pairs)?;
+        let mirror = slots.chunks(2).map(|c| (c[0], c[1])).collect();
+        let lu = factorize_symbolic_lu(
+            symbolic.as_ref(),
+            LuSymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| format!("{e:?}"))?;
+        let par = faer::get_global_parallelism();
+        let scratch = MemBuffer::new(
+            lu.factorize_numeric_lu_scratch::<f64>(par, Default::default())
+                .or(lu.solve_in_place_scratch::<f64>(1, par)),
+        );
+        Ok(FullLu {
+            values: vec![0.0; symbolic.row_idx().len()],
+            symbolic,
+            mirror,
+            lu,
+            numeric: NumericLu::new(),
+            scratch,
+        })
+    }
+
+    /// The slot of entry (row, col) of the full pattern.
+    fn slot(&self, row: usize, col: usize) -> Option<usize> {
+        let start = self.symbolic.col_ptr()[col];
+        let rows = &self.symbolic.row_idx()[start..self.symbolic.col_ptr()[col + 1]];
+        rows.binary_search(&row).ok().map(|k| start + k)
+    }
+}
+
 /// A numeric factorisation of one tangent.
 #[derive(Debug)]
 pub enum Factorization<'s> {
     /// Supernodal Cholesky factor values over the solver's symbolic structure.
     Cholesky(&'s SymbolicCholesky<usize>, &'s [f64]),
-    Lu(Box<Lu<usize, f64>>),
+    /// Sparse LU of the full tangent.
+    Lu(LuRef<'s, usize, f64>),
 }
 
 impl Factorization<'_> {
@@ -167,8 +230,11 @@ impl Factorization<'_> {
                 );
                 (0..n).map(|i| x[(i, 0)]).collect()
             }
-            Factorization::Lu(f) => {
-                let x = f.solve(Mat::from_fn(n, 1, |i, _| b[i]));
+            Factorization::Lu(lu) => {
+                let mut x = Mat::from_fn(n, 1, |i, _| b[i]);
+                let par = faer::get_global_parallelism();
+                let mut mem = MemBuffer::new(lu.symbolic().solve_in_place_scratch::<f64>(1, par));
+                lu.solve_in_place_with_conj(Conj::No, x.as_mut(), par, MemStack::new(&mut mem));
                 (0..n).map(|i| x[(i, 0)]).collect()
             }
         }
@@ -257,7 +323,6 @@ impl<'m> LinearSolver<'m> {
             iteration: it,
             reason,
         };
-        let n = self.model.equations;
         if values.len() != self.model.slots.len() {
             return Err(sing(format!(
                 "{} tangent values for a pattern of {}",
@@ -284,34 +349,39 @@ impl<'m> LinearSolver<'m> {
         {
             return Ok(Factorization::Cholesky(&self.llt, &self.factor_values));
         }
-        // Not positive definite: full matrix and LU.
-        let mut trip = Vec::new();
-        let l = lower;
-        for j in 0..n {
-            let rows = l.row_idx_of_col_raw(j);
-            let vals = l.val_of_col(j);
-            for (&i, &v) in rows.iter().zip(vals) {
-                trip.push(faer::sparse::Triplet::new(i, j, v));
-                if i != j {
-                    trip.push(faer::sparse::Triplet::new(j, i, v));
-                }
+        // Not positive definite, or not symmetric: the full matrix and sparse LU.
+        if self.lu.is_none() {
+            self.lu = Some(FullLu::new(self.model.symbolic.as_ref()).map_err(sing)?);
+        }
+        let full = self.lu.as_mut().expect("built above");
+        full.values.fill(0.0);
+        for (&v, &(a, b)) in self.lower_values.iter().zip(&full.mirror) {
+            full.values[a as usize] += v;
+            if b != a {
+                full.values[b as usize] += v;
             }
         }
-        // duplicates are summed: the skew entries sit on pattern positions (node blocks)
         for &(r, c, a) in skew {
-            trip.push(faer::sparse::Triplet::new(r, c, a));
-            trip.push(faer::sparse::Triplet::new(c, r, -a));
+            let (Some(rc), Some(cr)) = (full.slot(r, c), full.slot(c, r)) else {
+                return Err(sing(format!(
+                    "antisymmetric entry ({r}, {c}) outside the tangent's pattern"
+                )));
+            };
+            full.values[rc] += a;
+            full.values[cr] -= a;
         }
-        let full = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &trip)
+        let matrix = SparseColMatRef::new(full.symbolic.as_ref(), &full.values);
+        let lu = full
+            .lu
+            .factorize_numeric_lu(
+                &mut full.numeric,
+                matrix,
+                par,
+                MemStack::new(&mut full.scratch),
+                Default::default(),
+            )
             .map_err(|e| sing(format!("{e:?}")))?;
-        if self.lu.is_none() {
-            self.lu =
-                Some(SymbolicLu::try_new(full.symbolic()).map_err(|e| sing(format!("{e:?}")))?);
-        }
-        let sym = self.lu.clone().expect("set above");
-        let f =
-            Lu::try_new_with_symbolic(sym, full.as_ref()).map_err(|e| sing(format!("{e:?}")))?;
-        Ok(Factorization::Lu(Box::new(f)))
+        Ok(Factorization::Lu(lu))
     }
 
     /// Factorise and solve; a non-finite solution is a singular tangent.

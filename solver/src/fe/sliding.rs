@@ -122,7 +122,7 @@ mod tests {
     #[test]
     fn coulomb_on_a_flat_surface_gives_mu_c() {
         let [length, pressure, speed, t_press, ..] = COULOMB_STRIP;
-        let cell = coulomb_strip(0.3);
+        let cell = coulomb_strip(0.3, 2);
         let contact = cell.contact.clone().unwrap();
         let model = Model::new(cell).unwrap();
         let times = sliding_times(t_press, length, speed, 2, 10);

@@ -594,23 +594,40 @@ pub fn sliding_cell_over(
 pub const COULOMB_STRIP: [f64; 7] = [2e-3, 0.2e6, 1.0, 1e-3, 0.5e6, 0.1e6, 1.2e9];
 
 /// Coulomb friction's test cell: a periodic elastic (Mooney–Rivlin, [`COULOMB_STRIP`]) strip
-/// 2 × 2 mm of 10 × 4 Q4 (graded ×4 towards its contact face), its top a rigid plate pressed
+/// 2 × 2 mm of 10 × 4 Q4 (`dim` = 2; graded ×4 towards its contact face), or a 2 × 2 × 2 mm
+/// block of 5 × 5 × 3 H8 periodic across x and y (`dim` = 3), its top a rigid plate pressed
 /// at 0.2 MPa ([`pressure_loaded`], 1 µm pre-contact) over 1 ms onto a *flat* rigid surface
 /// with friction coefficient `coefficient` (ε_T = ε_N), which then slides two cell lengths
-/// at 1 m/s. The strip shears uniformly until the interface slips at μ_c p.
-pub fn coulomb_strip(coefficient: f64) -> FeProblem {
+/// along x at 1 m/s. The cell shears uniformly until the interface slips at μ_c p.
+pub fn coulomb_strip(coefficient: f64, dim: usize) -> FeProblem {
     let [length, pressure, speed, t_press, c10, c01, bulk] = COULOMB_STRIP;
-    let cell = sliding_cell_over(
-        Law::hyperelastic(c10, c01, bulk),
-        super::contact::Obstacle::Flat,
-        length,
-        length,
-        [10, 4],
-        0.0,
-        t_press,
-        speed,
-        2.0 * length,
-    );
+    let law = Law::hyperelastic(c10, c01, bulk);
+    let flat = super::contact::Obstacle::Flat;
+    let cell = if dim == 3 {
+        sliding_cell_3d_over(
+            law,
+            flat,
+            [length, length],
+            length,
+            [5, 5, 3],
+            0.0,
+            t_press,
+            speed,
+            2.0 * length,
+        )
+    } else {
+        sliding_cell_over(
+            law,
+            flat,
+            length,
+            length,
+            [10, 4],
+            0.0,
+            t_press,
+            speed,
+            2.0 * length,
+        )
+    };
     let mut cell = pressure_loaded(cell, pressure, t_press, 1e-6);
     if let Some(c) = cell.contact.as_mut() {
         c.coulomb = Some(super::contact::Coulomb {

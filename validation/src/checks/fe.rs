@@ -972,7 +972,7 @@ fn strip_run() -> Result<StripRun, String> {
     RUN.get_or_init(|| {
         let [length, pressure, speed, t_press, c10, c01, _] = COULOMB_STRIP;
         let mu_c = 0.3;
-        let p = coulomb_strip(mu_c);
+        let p = coulomb_strip(mu_c, 2);
         let contact = p.contact.clone().ok_or("contact")?;
         let eps_t = contact.coulomb.ok_or("friction")?.penalty;
         let n = contact.nodes.len() as f64;
@@ -1013,6 +1013,26 @@ fn strip_run() -> Result<StripRun, String> {
         })
     })
     .clone()
+}
+
+/// The 3-D Coulomb block ([`coulomb_strip`] with `dim` = 3, μ_c = 0.3) pressed and slid two
+/// lengths along x in 10 steps per length: (|μ_F/μ_c − 1|, |μ_E/μ_c − 1|, |F_y|/F_N over the
+/// last length — the traction follows the slip, which is along x).
+fn block_run_3d() -> Result<(f64, f64, f64), String> {
+    use skid_solver::fe::test_problems::{coulomb_strip, COULOMB_STRIP};
+    let [length, _, speed, t_press, ..] = COULOMB_STRIP;
+    let p = coulomb_strip(0.3, 3);
+    let contact = p.contact.clone().ok_or("contact")?;
+    let model = Model::new(p).map_err(|e| e.to_string())?;
+    let times = sliding_times(t_press, length, speed, 2, 10);
+    let sol = solve(&model, &FeNumerics::default(), &times).map_err(|e| e.to_string())?;
+    let f = friction(&sol, &contact, 3, length).ok_or("no sliding window")?;
+    let last = sol.steps.last().ok_or("no steps")?;
+    Ok((
+        rel(f.mu_force, 0.3),
+        rel(f.mu_energy, 0.3),
+        last.contact_force[1].abs() / last.contact_force[2].abs(),
+    ))
 }
 
 /// [`slide`]'s viscoelastic hemisphere cell with Coulomb friction μ_c = 0.3 at the contact,
@@ -1073,6 +1093,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "fe.sliding.random_field_elastic_limit", source: "§2.2.5 on a 3-D random pavement (§2.2.3; Fig. 2.5's 3-D model): without viscoelasticity, steady sliding of a 3-D cell over one period of a periodic random height field (Gaussian, 0.2 mm rms, ℓ = 1 mm; tensor-product periodic spline) dissipates nothing: max(|μ_E|, |μ_F|)", tolerance: 1e-3, justification: "a time-discretisation residue, second order: 3.0e-4 at 16 steps per period (the check's), 6.9e-5 at 32; a seam at either wrap or a wrong spline gradient would leave a force that does not fall with the step", measure: field_elastic_limit },
         Check { id: "fe.friction.flat_force", source: "Coulomb's law in full slip (Wriggers 2006, Computational Contact Mechanics, §5.2): an elastic strip pressed at 0.2 MPa onto a flat rigid surface with μ_c = 0.3 and slid two lengths; |μ_F/μ_c − 1| over the last length", tolerance: 1e-6, justification: "every node slips, so the traction is μ_c·F_N to the Newton (1e-9) and Uzawa penetration (1e-3 of the 1 µm pre-contact) tolerances", measure: || strip_run().map(|r| r.mu_force) },
         Check { id: "fe.friction.flat_energy", source: "the same run: μ_E = (viscous + interface dissipation)/(l_s F_N) against μ_c — the return mapping dissipates g·Δ per slipping step at constant g", tolerance: 1e-6, justification: "as fe.friction.flat_force; the elastic rubber dissipates nothing", measure: || strip_run().map(|r| r.mu_energy) },
+        Check { id: "fe.friction.flat_3d", source: "Coulomb's law in full slip in 3-D: the 5 × 5 × 3 H8 block periodic across x and y, pressed at 0.2 MPa onto a flat surface with μ_c = 0.3 and slid along x; max(|μ_F/μ_c − 1|, |μ_E/μ_c − 1|, |F_y|/F_N)", tolerance: 1e-6, justification: "as fe.friction.flat_force: the Newton (1e-9) and penetration tolerances; the tangent plane, its projection and the 3-D return map have no discretisation error on a flat surface", measure: || block_run_3d().map(|r| r.0.max(r.1).max(r.2)) },
         Check { id: "fe.friction.stick_shear", source: "stick: the strip's simple shear (Mooney–Rivlin τ = 2(C10 + C01)γ exactly; Treloar 1975, ch. 10) in series with the n nodes' tangential penalty springs, F_T = s/(H/(GL) + 1/(nε_T)), while the interface sticks (0.01 mm steps); largest relative error", tolerance: 1e-3, justification: "the closed form ignores the plate pressure's pre-compression p/(K + 4G/3) ≈ 1.7e-4 of the height and its O(strain) change of the shear stiffness", measure: || strip_run().and_then(|r| if r.stick_steps >= 5 { Ok(r.stick) } else { Err(format!("only {} sticking steps", r.stick_steps)) }) },
         Check { id: "fe.friction.energy_vs_force", source: "μ_E = (ΔE_diss + ΔE_interface)/(l_s F_N) against μ_F = mean F_T/F_N on the viscoelastic hemisphere cell of fe.sliding.energy_vs_force with μ_c = 0.3 at the contact", tolerance: 0.02, justification: "the issue's bound; they differ by the window's stored-energy change (0.62 % of the drive work) and the O(Δs²) force average: 3.2 %, 1.23 %, 0.78 %, 0.66 % at 20, 40 (the check's), 80, 160 steps per pitch", measure: || coulomb_hemispheres().map(|r| rel(r.0.mu_energy, r.0.mu_force)) },
         Check { id: "fe.friction.drive_work_balance", source: "work of the drive ∫F_T ds = ΔE_diss + ΔE_interface + ΔE_stored over the last pitch, the same cell with μ_c = 0.3, 40 steps per pitch", tolerance: 1e-2, justification: "trapezoidal drive work and interface dissipation, second order: 2.6e-2, 6.0e-3, 1.6e-3, 4.2e-4 at 20, 40 (the check's), 80, 160 steps per pitch (order 1.9)", measure: || coulomb_hemispheres().map(|r| rel(r.0.drive_work, r.0.dissipated + r.0.interface_dissipated + r.0.stored_change)) },
