@@ -40,6 +40,84 @@ fn material() -> impl Strategy<Value = Material> {
         })
 }
 
+/// One stress case: the pressure-controlled cell (`pitch` m, caps of half its radius,
+/// `height` m, `nx` × 4 Q4) pressed over 1 ms and slid one pitch in 8 steps, with Coulomb
+/// friction μ_c = `coulomb` at the contact if given (ε_T = ε_N). It converges — finite
+/// energies, μ_E ≥ 0 and finite μ_F, with friction also a non-negative interface
+/// dissipation and μ_F ≥ 0.95 μ_E (μ_F ≥ μ_E up to the window's stored-energy change and the
+/// coarse force average, which the energy-vs-force checks measure) — or fails typed; no
+/// friction only when contact was lost (a cap between contact nodes).
+#[allow(clippy::too_many_arguments)]
+fn sliding_case(
+    m: &Material,
+    pressure: f64,
+    speed: f64,
+    pitch: f64,
+    height: f64,
+    nx: usize,
+    coulomb: Option<f64>,
+) -> Result<(), TestCaseError> {
+    let law = Law::from_material(m, None).unwrap();
+    let radius = 0.5 * pitch;
+    let t_press = 1e-3;
+    let cell = sliding_cell(
+        law, pitch, radius, 1, height, nx, 4, 0.0, t_press, speed, 2.0,
+    );
+    let mut cell = pressure_loaded(cell, pressure, t_press, 1e-3 * radius);
+    let c = cell.contact.as_mut().unwrap();
+    c.coulomb = coulomb.map(|mu| Coulomb {
+        coefficient: mu,
+        penalty: c.penalty,
+    });
+    let contact = c.clone();
+    let model = Model::new(cell).unwrap();
+    let mut times: Vec<f64> = (1..=5).map(|i| t_press * i as f64 / 5.0).collect();
+    for i in 1..=16 {
+        times.push(t_press + (i as f64 / 8.0) * pitch / speed);
+    }
+    match solve(&model, &FeNumerics::default(), &times) {
+        Ok(sol) => {
+            for s in &sol.steps {
+                prop_assert!(
+                    s.external_work.is_finite()
+                        && s.stored.is_finite()
+                        && s.dissipated.is_finite()
+                        && s.interface_dissipated.is_finite()
+                );
+            }
+            match friction(&sol, &contact, 2, pitch) {
+                Some(f) => {
+                    prop_assert!(
+                        f.mu_energy.is_finite() && f.mu_energy >= -1e-9,
+                        "mu_E = {}",
+                        f.mu_energy
+                    );
+                    prop_assert!(f.mu_force.is_finite(), "mu_F = {}", f.mu_force);
+                    if coulomb.is_some() {
+                        prop_assert!(
+                            f.interface_dissipated >= 0.0,
+                            "interface {}",
+                            f.interface_dissipated
+                        );
+                        prop_assert!(
+                            f.mu_force >= 0.95 * f.mu_energy,
+                            "mu_F = {} mu_E = {}",
+                            f.mu_force,
+                            f.mu_energy
+                        );
+                    }
+                }
+                None => prop_assert!(sol.steps.iter().any(|s| s.contact_nodes == 0)),
+            }
+        }
+        Err(FeError::NotConverged { history, .. }) => {
+            prop_assert!(history.iter().all(|r| !r.is_nan()));
+        }
+        Err(e) => prop_assert!(false, "unexpected error {e}"),
+    }
+    Ok(())
+}
+
 proptest! {
     // A fixed seed keeps CI deterministic; PROPTEST_RNG_SEED and PROPTEST_CASES explore more.
     #![proptest_config(ProptestConfig {
@@ -57,37 +135,7 @@ proptest! {
         height_mm in 1.0..6.0f64,
         nx in 8usize..16,
     ) {
-        let law = Law::from_material(&m, None).unwrap();
-        let pitch = pitch_mm * 1e-3;
-        let radius = 0.5 * pitch;
-        let t_press = 1e-3;
-        let cell = sliding_cell(law, pitch, radius, 1, height_mm * 1e-3, nx, 4, 0.0, t_press, speed, 2.0);
-        let cell = pressure_loaded(cell, pressure, t_press, 1e-3 * radius);
-        let contact = cell.contact.clone().unwrap();
-        let model = Model::new(cell).unwrap();
-        let mut times: Vec<f64> = (1..=5).map(|i| t_press * i as f64 / 5.0).collect();
-        for i in 1..=16 {
-            times.push(t_press + (i as f64 / 8.0) * pitch / speed);
-        }
-        match solve(&model, &FeNumerics::default(), &times) {
-            Ok(sol) => {
-                for s in &sol.steps {
-                    prop_assert!(s.external_work.is_finite() && s.stored.is_finite() && s.dissipated.is_finite());
-                }
-                match friction(&sol, &contact, 2, pitch) {
-                    Some(f) => {
-                        prop_assert!(f.mu_energy.is_finite() && f.mu_energy >= -1e-9, "mu_E = {}", f.mu_energy);
-                        prop_assert!(f.mu_force.is_finite(), "mu_F = {}", f.mu_force);
-                    }
-                    // No friction only when contact was lost (a cap between contact nodes).
-                    None => prop_assert!(sol.steps.iter().any(|s| s.contact_nodes == 0)),
-                }
-            }
-            Err(FeError::NotConverged { history, .. }) => {
-                prop_assert!(history.iter().all(|r| !r.is_nan()));
-            }
-            Err(e) => prop_assert!(false, "unexpected error {e}"),
-        }
+        sliding_case(&m, pressure, speed, pitch_mm * 1e-3, height_mm * 1e-3, nx, None)?;
     }
 }
 
@@ -98,10 +146,7 @@ proptest! {
         ..ProptestConfig::default()
     })]
 
-    /// The same with Coulomb friction μ_c ∈ [0.05, 1] at the contact (ε_T = ε_N): the run
-    /// converges — μ_E ≥ 0 and μ_F ≥ μ_E·(1 − 5 %) finite, the interface dissipation ≥ 0 —
-    /// or fails typed. (μ_F ≥ μ_E up to the window's stored-energy change and the coarse
-    /// 8-steps-per-pitch force average, which the energy-vs-force checks measure.)
+    /// The same with Coulomb friction μ_c ∈ [0.05, 1] at the contact, on 2 mm cells.
     #[test]
     fn sliding_with_friction_converges_or_fails_typed(
         m in material(),
@@ -111,39 +156,7 @@ proptest! {
         mu_c in 0.05..1.0f64,
         nx in 8usize..16,
     ) {
-        let law = Law::from_material(&m, None).unwrap();
-        let pitch = pitch_mm * 1e-3;
-        let radius = 0.5 * pitch;
-        let t_press = 1e-3;
-        let cell = sliding_cell(law, pitch, radius, 1, 2e-3, nx, 4, 0.0, t_press, speed, 2.0);
-        let mut cell = pressure_loaded(cell, pressure, t_press, 1e-3 * radius);
-        let c = cell.contact.as_mut().unwrap();
-        c.coulomb = Some(Coulomb { coefficient: mu_c, penalty: c.penalty });
-        let contact = c.clone();
-        let model = Model::new(cell).unwrap();
-        let mut times: Vec<f64> = (1..=5).map(|i| t_press * i as f64 / 5.0).collect();
-        for i in 1..=16 {
-            times.push(t_press + (i as f64 / 8.0) * pitch / speed);
-        }
-        match solve(&model, &FeNumerics::default(), &times) {
-            Ok(sol) => {
-                for s in &sol.steps {
-                    prop_assert!(s.external_work.is_finite() && s.interface_dissipated.is_finite());
-                }
-                match friction(&sol, &contact, 2, pitch) {
-                    Some(f) => {
-                        prop_assert!(f.mu_energy.is_finite() && f.mu_energy >= -1e-9, "mu_E = {}", f.mu_energy);
-                        prop_assert!(f.interface_dissipated >= 0.0, "interface {}", f.interface_dissipated);
-                        prop_assert!(f.mu_force.is_finite() && f.mu_force >= 0.95 * f.mu_energy, "mu_F = {} mu_E = {}", f.mu_force, f.mu_energy);
-                    }
-                    None => prop_assert!(sol.steps.iter().any(|s| s.contact_nodes == 0)),
-                }
-            }
-            Err(FeError::NotConverged { history, .. }) => {
-                prop_assert!(history.iter().all(|r| !r.is_nan()));
-            }
-            Err(e) => prop_assert!(false, "unexpected error {e}"),
-        }
+        sliding_case(&m, pressure, speed, pitch_mm * 1e-3, 2e-3, nx, Some(mu_c))?;
     }
 }
 
