@@ -57,8 +57,13 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_steady_48x48",
-        "coupled tire film, steady smooth, 49² nodes (dry contact + Newton)",
-        "50 ms on 101² (#5); 101² takes 2.6 s in a skid run (session 6), not benched",
+        "coupled tire film, steady smooth, 49² nodes (grid-sequenced through 25²: dry contact + λ continuation there, one Newton solve on 49²)",
+        "part of the 50 ms on 101² (#5)",
+    ),
+    (
+        "wet_tire_steady_100x100",
+        "coupled tire film, steady smooth, 101² nodes (grid-sequenced through 51² and 26²)",
+        "< 50 ms (#5)",
     ),
     (
         "wet_pad_steady_100x100",

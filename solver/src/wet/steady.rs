@@ -38,8 +38,11 @@ impl Default for SteadySettings {
 pub struct SteadyReport {
     /// λ of each converged continuation stage and its Newton iterations.
     pub stages: Vec<(f64, usize)>,
-    /// Newton iterations in total (dry contact included).
+    /// Newton iterations in total (dry contact and the grid sequencing's coarser grids
+    /// included).
     pub iterations: usize,
+    /// Of which on the coarser grids of the grid sequencing (0 without it).
+    pub coarse_iterations: usize,
     /// The last solve's report.
     pub last: SolveReport,
 }
@@ -79,7 +82,114 @@ pub fn steady(
     Ok((state, rep))
 }
 
+/// Grid sequencing of the smooth steady solve (skid's choice, session 9): a film of at least
+/// this many cells along x and across is solved first on the grid with half the cells
+/// (recursively), and that solution, interpolated, starts one Newton solve at the target λ
+/// on the fine grid. The λ continuation then runs only on the coarsest grid, whose
+/// factorisations are 4–16× cheaper. Grids below it (the canonical scenes' 16 and 40 cells)
+/// keep the plain continuation.
+pub const SEQUENCING_CELLS: usize = 48;
+
+/// The steady smooth film: by grid sequencing on fine grids ([`SEQUENCING_CELLS`]), falling
+/// back to the λ continuation on the grid itself if the interpolated start does not
+/// converge.
 fn steady_smooth(
+    t: &TireFilm,
+    roughness: &[f64],
+    settings: &SteadySettings,
+    patterns: &mut Patterns,
+) -> Result<(FilmState, SteadyReport), WetError> {
+    let p = &t.params;
+    if p.cells_x >= SEQUENCING_CELLS && p.cells_y >= SEQUENCING_CELLS {
+        let coarse = TireFilm::new(&super::TireFilmParams {
+            cells_x: p.cells_x / 2,
+            cells_y: p.cells_y / 2,
+            ..p.clone()
+        })?;
+        let flat = vec![0.0; coarse.len()];
+        if let Ok((cs, crep)) = steady_smooth(&coarse, &flat, settings, &mut Patterns::default()) {
+            // (Setting the bed to touch wherever the interpolated contact presses was tried:
+            // the fine solve then failed and fell back to the continuation.)
+            let start = interpolated(&coarse, &cs, t).lifted_over(t, roughness);
+            let sys = System {
+                film: t,
+                roughness,
+                lambda: t.lambda,
+                transient: None,
+                film_on: true,
+                smoothing: FB_SMOOTHING,
+            };
+            if let Ok((state, rep)) = solve(
+                &sys,
+                &start,
+                &settings.newton,
+                &mut patterns.wet,
+                "steady",
+                0,
+            ) {
+                let mut stages = crep.stages;
+                stages.push((t.lambda, rep.iterations));
+                return Ok((
+                    state,
+                    SteadyReport {
+                        stages,
+                        iterations: rep.iterations + crep.iterations,
+                        coarse_iterations: crep.iterations,
+                        last: rep,
+                    },
+                ));
+            }
+        }
+    }
+    continuation(t, roughness, settings, patterns)
+}
+
+/// The film state of `coarse` interpolated onto the grid of `fine` (the same domain):
+/// bilinear in the node coordinates for P, ϑ, W and C, the rigid approach H0 as it is (the
+/// variables are dimensionless and grid-independent); P = 0 and ϑ = 0 on the fine boundary.
+pub fn interpolated(coarse: &TireFilm, state: &FilmState, fine: &TireFilm) -> FilmState {
+    let (cx, cy) = coarse.grid.shape();
+    let (fx, fy) = fine.grid.shape();
+    let (g, f) = (&coarse.grid, &fine.grid);
+    let locate = |v: f64, v0: f64, d: f64, n: usize| -> (usize, f64) {
+        let u = ((v - v0) / d).clamp(0.0, (n - 1) as f64);
+        let i = (u.floor() as usize).min(n.saturating_sub(2));
+        (i, u - i as f64)
+    };
+    let at = |field: &[f64], x: f64, y: f64| -> f64 {
+        let (i, a) = locate(x, g.x0, g.dx(), cx);
+        let (j, b) = locate(y, g.y0, g.dy(), cy);
+        let v = |i: usize, j: usize| field[j * cx + i];
+        let j1 = (j + 1).min(cy - 1);
+        (1.0 - b) * ((1.0 - a) * v(i, j) + a * v(i + 1, j))
+            + b * ((1.0 - a) * v(i, j1) + a * v(i + 1, j1))
+    };
+    let n = fine.len();
+    let mut out = FilmState {
+        pressure: vec![0.0; n],
+        cavity: vec![0.0; n],
+        deflection: vec![0.0; n],
+        contact: vec![0.0; n],
+        approach: state.approach,
+    };
+    for j in 0..fy {
+        for i in 0..fx {
+            let (x, y) = (f.x(i), f.y(j));
+            let k = j * fx + i;
+            out.deflection[k] = at(&state.deflection, x, y);
+            out.contact[k] = at(&state.contact, x, y).max(0.0);
+            if fine.interior(i, j) {
+                out.pressure[k] = at(&state.pressure, x, y).max(0.0);
+                out.cavity[k] = at(&state.cavity, x, y).clamp(0.0, 1.0);
+            }
+        }
+    }
+    out
+}
+
+/// The smooth steady film on the grid itself: the dry contact, then λ continued from
+/// `continuation_start` of its target.
+fn continuation(
     t: &TireFilm,
     roughness: &[f64],
     settings: &SteadySettings,
@@ -144,6 +254,7 @@ fn steady_smooth(
         SteadyReport {
             stages,
             iterations,
+            coarse_iterations: 0,
             last,
         },
     ))
@@ -208,6 +319,49 @@ fn continue_pavement(
 mod tests {
     use super::*;
     use crate::wet::forces::tire_forces;
+
+    /// Grid sequencing reaches the same film as the λ continuation on the fine grid itself:
+    /// 48 cells (sequenced through 24), 30 mph, 1 mm of water. Both solves stop at a scaled
+    /// residual of 1e-9, so their films differ by about that: drag and lift within 1e-7
+    /// relative, every pressure within 1e-6 p_h. The sequenced fine solve needs fewer
+    /// fine-grid iterations than the continuation.
+    #[test]
+    fn grid_sequencing_reaches_the_continuation_film() {
+        let t = TireFilm::new(&crate::test_problems::tire_film(
+            SEQUENCING_CELLS,
+            30.0 * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap();
+        let r = vec![0.0; t.len()];
+        let settings = SteadySettings::default();
+        let (seq, seq_rep) = steady(&t, &r, &settings, &mut Patterns::default()).unwrap();
+        let (cont, cont_rep) = continuation(&t, &r, &settings, &mut Patterns::default()).unwrap();
+        assert!(seq_rep.coarse_iterations > 0, "sequencing was not used");
+        let fine = seq_rep.iterations - seq_rep.coarse_iterations;
+        assert!(
+            fine < cont_rep.iterations,
+            "{fine} fine iterations sequenced against {} continued",
+            cont_rep.iterations
+        );
+        let (fs, fc) = (tire_forces(&t, &seq, &r), tire_forces(&t, &cont, &r));
+        let rel = |a: f64, b: f64| ((a - b) / b).abs();
+        assert!(rel(fs.total_drag(), fc.total_drag()) < 1e-7);
+        let lift = |s: &FilmState| (0..t.len()).map(|k| t.area[k] * s.pressure[k]).sum::<f64>();
+        assert!(
+            rel(lift(&seq), lift(&cont)) < 1e-7,
+            "{} vs {}",
+            lift(&seq),
+            lift(&cont)
+        );
+        let worst = seq
+            .pressure
+            .iter()
+            .zip(&cont.pressure)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "pressures differ by {worst:e} p_h");
+    }
 
     /// A crowned tire (issue #5: "flat or crowned across"): the undeformed surface rises
     /// by y²/(2R_c) towards the shoulders, so the steady smooth film puts more of the load
