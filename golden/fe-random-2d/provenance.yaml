@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: fe-random-2d
 tool_version: 0.1.0
-commit: 233ec176cede844829ddb0873b919ff254124476
+commit: 6499547fa18a4f54edacc8dfed443cb2a653993e
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless fe-random-2d
 seed: 11

@@ -50,8 +50,9 @@ pub struct FinalState {
     pub states: Vec<skid_solver::fe::element::ElementState>,
     /// Per contact-face node (periodic copies folded onto their master): deformed x, y (m),
     /// contact force (N; per metre in 2-D) and pressure (Pa) over the node's share of the
-    /// cell's plan area.
-    pub contact: Vec<[f64; 4]>,
+    /// cell's plan area, and the Coulomb friction force along the sliding direction x (N;
+    /// 0 frictionless).
+    pub contact: Vec<[f64; 5]>,
 }
 
 /// The contact field of a solved cell: each contact node's force, a periodic copy's added to
@@ -61,7 +62,7 @@ fn contact_field(
     model: &Model,
     sol: &skid_solver::fe::FeSolution,
     nodes: &[usize],
-) -> Vec<[f64; 4]> {
+) -> Vec<[f64; 5]> {
     let mesh = &model.problem.mesh;
     let dim = mesh.dim();
     let master = |n: usize| {
@@ -75,6 +76,10 @@ fn contact_field(
     let mut force = vec![0.0; mesh.nodes.len()];
     for (&n, c) in nodes.iter().zip(&sol.contact) {
         force[master(n)] += c.1;
+    }
+    let mut friction = vec![0.0; mesh.nodes.len()];
+    for (&n, s) in nodes.iter().zip(&sol.slip) {
+        friction[master(n)] += s.traction[0];
     }
     let masters: Vec<usize> = nodes.iter().copied().filter(|&n| master(n) == n).collect();
     let (lo, hi) = mesh.bounds();
@@ -94,6 +99,7 @@ fn contact_field(
                 if dim == 3 { at(1) } else { 0.0 },
                 force[n],
                 force[n] / share,
+                friction[n],
             ]
         })
         .collect()
@@ -354,6 +360,7 @@ pub fn contact_table(points: &[SlidingPoint]) -> Table {
             "y_mm",
             "contact_force_n",
             "pressure_pa",
+            "friction_force_n",
         ],
     );
     for p in points {
@@ -364,6 +371,7 @@ pub fn contact_table(points: &[SlidingPoint]) -> Table {
                 (c[1] * 1e3).into(),
                 c[2].into(),
                 c[3].into(),
+                c[4].into(),
             ]);
         }
     }

@@ -1030,6 +1030,34 @@ fn fe_contact_friction_sweeps_with_one_layout() {
     for (a, b) in dry.iter().zip(rubbing) {
         assert!(b - a > 0.25, "μ_F {a} frictionless, {b} at μ_c = 0.3");
     }
+    // fe_contact.csv's friction_force_n: the x-component of each node's friction force. In
+    // 2-D a slipping node's is exactly μ_c·t (|T| = μ_c t|∇φ| along the tangent (1, r')/|∇φ|),
+    // a sticking node's less: friction ≤ μ_c·contact_force at every node (to round-off), 0
+    // frictionless, and at the end of a run on the caps nearly every node slips.
+    let mut r =
+        csv::Reader::from_path(dir.path().join("o/fe-friction-sweep/fe_contact.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+    let (mut friction, mut normal) = (0.0, 0.0);
+    for rec in r.records() {
+        let rec = rec.unwrap();
+        let num = |name: &str| rec[col(name)].parse::<f64>().unwrap();
+        let (f, t) = (num("friction_force_n"), num("contact_force_n"));
+        if &rec[col("numerics_fe_contact_friction")] == "0" {
+            assert_eq!(f, 0.0);
+        } else {
+            assert!(
+                f.abs() <= 0.3 * t * (1.0 + 1e-9) + 1e-12,
+                "node friction {f} vs 0.3 × {t}"
+            );
+            friction += f;
+            normal += t;
+        }
+    }
+    assert!(
+        friction >= 0.99 * 0.3 * normal,
+        "Σ friction {friction} vs 0.3 Σ t {normal}"
+    );
 }
 
 /// A canonical scene name is not shadowed by a directory of the same name — running

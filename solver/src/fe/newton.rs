@@ -114,6 +114,9 @@ pub struct FeSolution {
     pub cutbacks: usize,
     /// Final contact gap φ (m) and force (N) per contact node.
     pub contact: Vec<(f64, f64)>,
+    /// Final slip state per contact node (Coulomb friction; empty frictionless): its
+    /// `traction` is the friction force on the rubber node (N).
+    pub slip: Vec<SlipState>,
 }
 
 fn norm(v: &[f64]) -> f64 {
@@ -602,6 +605,7 @@ pub fn solve_observed(
         element_dissipated,
         cutbacks: cutbacks_total,
         contact: last.contact,
+        slip,
     })
 }
 
