@@ -414,11 +414,11 @@ impl Obstacle {
 }
 
 /// Coulomb friction between the rubber and the rigid surface (optional: the dissertation
-/// computes hysteresis alone, frictionless, §1.8.2.3). The tangential traction $T$ of a
-/// contact node lies in the surface's tangent plane; stick is regularised by a tangential
-/// penalty and slip obeys $\lvert T\rvert \le \mu_c F_N$, by the return mapping of
-/// elastoplasticity (Wriggers 2006, *Computational Contact Mechanics*, 2nd ed., §5.2.2;
-/// Laursen 2002, §5.3): with $P = I - nn^T$ the tangent-plane projection at the node,
+/// neglects adhesion on moist surfaces, §1.2, and models hysteresis alone, §1.8.2.4). The
+/// tangential traction $T$ of a contact node lies in the surface's tangent plane; stick is
+/// regularised by a tangential penalty and slip obeys $\lvert T\rvert \le \mu_c F_N$, by the
+/// return mapping of elastoplasticity (Wriggers 2006, *Computational Contact Mechanics*,
+/// 2nd ed., §5.2.2; Laursen 2002, §5.3): with $P = I - nn^T$ the tangent-plane projection at the node,
 /// $A$ the surface point the node sat on at the end of the last step (moved with the
 /// surface) and $T_n$ the committed traction,
 /// $$T^{tr} = P\,\bigl(T_n - \varepsilon_T (x - A)\bigr),\qquad
