@@ -1157,16 +1157,6 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
         }
         if fe_sliding {
             check_fe_random_cell(&pavement.surface, &numerics.fe)?;
-            // With water the sliding cell's valleys are sealed (§1.8.3), and the seal is
-            // frictionless: skid does not yet split the contact into asperity tops (with
-            // friction) and water (without), so it refuses the combination.
-            if water.is_some() && numerics.fe.contact_friction > 0.0 {
-                return Err(SpecError::invalid(
-                    "numerics.fe.contact_friction",
-                    numerics.fe.contact_friction,
-                    "0 in a scene with water: the FE cell's water seal (§1.8.3) is frictionless, and Coulomb friction on the asperities poking through it is not implemented",
-                ));
-            }
         }
         if *a == Analysis::Hysteresis && numerics.hysteresis.pressure == "fe" {
             if let Some(t) = &tire {

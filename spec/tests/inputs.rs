@@ -397,24 +397,30 @@ fn bad_fe_numerics_are_named() {
     expect(&sliding, &["conditions.speed"]);
 }
 
-/// Coulomb friction at the FE contact is refused with water (the §1.8.3 seal is
-/// frictionless and friction on the asperities through it is not implemented), named; the
-/// same scene dry accepts it, and a friction coefficient above 2 is out of range.
+/// Coulomb friction at the FE contact resolves with and without water (the §1.8.3 seal
+/// itself stays frictionless: `Obstacle::friction_weight`), and a coefficient above 2 is out
+/// of range, named.
 #[test]
-fn fe_contact_friction_with_water_is_refused() {
+fn fe_contact_friction_resolves_and_is_bounded() {
     let scene = std::fs::read_to_string(
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/fe-water-hemispheres.yaml"),
     )
     .unwrap();
     let rubbing = format!("{scene}numerics: {{ fe: {{ contact_friction: 0.3 }} }}\n");
-    expect(
-        &rubbing,
-        &["numerics.fe.contact_friction", "0.3", "water seal"],
-    );
+    let s = load_str(&rubbing, None).unwrap();
+    assert_eq!(s.base.numerics.fe.contact_friction, 0.3);
+    assert!(s.base.water.is_some());
     let dry = rubbing.replace("water:\n  depth: 1.7 mm\n", "");
     assert_ne!(dry, rubbing);
-    let s = load_str(&dry, None).unwrap();
-    assert_eq!(s.base.numerics.fe.contact_friction, 0.3);
+    assert_eq!(
+        load_str(&dry, None)
+            .unwrap()
+            .base
+            .numerics
+            .fe
+            .contact_friction,
+        0.3
+    );
     expect(
         &dry.replace("contact_friction: 0.3", "contact_friction: 3"),
         &["numerics.fe.contact_friction", "<= 2"],

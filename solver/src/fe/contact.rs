@@ -291,6 +291,33 @@ impl Obstacle {
         }
     }
 
+    /// The share ω of contact at (x, y) that carries Coulomb friction, and its gradient:
+    /// 1 on the pavement; for a water seal ([`Obstacle::Sealed`], frictionless, §1.8.3) 0
+    /// where the water is the surface, 1 where the pavement pokes through, and across the
+    /// rounded waterline |r − L| < δ the fillet's own weight w = (r − L + δ)/(2δ) (the slope
+    /// share of [`Obstacle::at`]'s fillet), so that friction fades in continuously.
+    pub fn friction_weight(&self, x: f64, y: f64) -> (f64, [f64; 2]) {
+        match self {
+            Obstacle::Sealed {
+                surface,
+                level,
+                rounding,
+            } => {
+                let p = surface.at(x, y);
+                let d = p.height - level;
+                if d >= *rounding {
+                    (1.0, [0.0; 2])
+                } else if d <= -rounding || *rounding <= 0.0 {
+                    (0.0, [0.0; 2])
+                } else {
+                    let c = 0.5 / rounding;
+                    ((d + rounding) * c, [p.gradient[0] * c, p.gradient[1] * c])
+                }
+            }
+            _ => (1.0, [0.0; 2]),
+        }
+    }
+
     /// Height, slope and curvature at (x, y) in the surface's own frame.
     pub fn at(&self, x: f64, y: f64) -> SurfacePoint {
         match self {
@@ -614,7 +641,11 @@ impl Contact {
             }
         }
         let norm = (0..d).map(|i| trial[i] * trial[i]).sum::<f64>().sqrt();
-        let g = coulomb.coefficient * t_n * m;
+        // the share of the node's contact that is pavement, not water seal (§1.8.3)
+        let (omega, d_omega) = self
+            .obstacle
+            .friction_weight(x[0] - s[0], if d == 3 { x[1] - s[1] } else { 0.0 });
+        let g = coulomb.coefficient * omega * t_n * m;
         let mut out = SlipResponse {
             force: trial,
             derivative: j_trial,
@@ -626,12 +657,15 @@ impl Contact {
             slipping: false,
         };
         if norm > g {
-            // ∂g/∂x = μ_c(−ε m G + t_N H n)
+            // ∂g/∂x = μ_c(ω(−ε m G + t_N H n) + t_N m ∂ω), ∂ω horizontal
             let dg: Vec<f64> = (0..d)
                 .map(|k| {
+                    let horizontal = if k + 1 < d { d_omega[k] } else { 0.0 };
                     coulomb.coefficient
-                        * (-self.penalty * m * G[k]
-                            + t_n * (0..d).map(|j| H[k][j] * n[j]).sum::<f64>())
+                        * (omega
+                            * (-self.penalty * m * G[k]
+                                + t_n * (0..d).map(|j| H[k][j] * n[j]).sum::<f64>())
+                            + t_n * m * horizontal)
                 })
                 .collect();
             let e: Vec<f64> = (0..d).map(|i| trial[i] / norm).collect();
@@ -679,8 +713,9 @@ mod tests {
 
     /// The friction force's derivative against central differences (h = 1e-9 m: O(h²)
     /// truncation on curvatures ≈ 1e2 /m, round-off ≈ ε·|T|/h ≈ 1e-6 N/m; bound 1e-4 of the
-    /// penalty), sticking and slipping, on a curved surface in 3-D and a profile in 2-D; the
-    /// traction lies in the tangent plane and never exceeds μ_c F_N.
+    /// penalty), sticking and slipping, on a curved surface in 3-D, a profile in 2-D and a
+    /// water seal's rounded waterline (partial friction); the traction lies in the tangent
+    /// plane and never exceeds μ_c F_N.
     #[test]
     fn slip_derivative_matches_differences() {
         let cases = [
@@ -698,6 +733,19 @@ mod tests {
                     false,
                 )),
                 2,
+            ),
+            // the node on a sphere's rounded waterline (|r − L| < δ): the friction weight
+            // ω = (r − L + δ)/(2δ) ≈ 0.35 and its gradient enter the slip bound
+            (
+                rubbing(Obstacle::Sealed {
+                    surface: Box::new(Obstacle::Sphere {
+                        radius: 0.01,
+                        centre: [0.002, 0.001],
+                    }),
+                    level: -5.32e-5 + 6e-6,
+                    rounding: 2e-5,
+                }),
+                3,
             ),
         ];
         for (c, dim) in &cases {
@@ -791,6 +839,40 @@ mod tests {
         }
         // (kh)⁴/… with kh = 2π·2/32 ≈ 0.39 for the finer-scale term: ≈ 1e-3 of its amplitude
         assert!(worst < 2e-7, "interpolation error {worst:e} m");
+    }
+
+    /// The water seal carries no friction (§1.8.3: a frictionless rigid seal): a node pressed
+    /// onto the water between the caps gets none, a node on a cap top poking through the
+    /// water gets the full Coulomb traction, the same as on the dry caps.
+    #[test]
+    fn water_seal_carries_no_friction() {
+        let caps = Obstacle::Hemispheres {
+            radius: 1e-3,
+            pitch: 3e-3,
+            rows: true,
+        };
+        let sealed = rubbing(Obstacle::Sealed {
+            surface: Box::new(caps.clone()),
+            level: -0.6e-3,
+            rounding: 1e-5,
+        });
+        let dry = rubbing(caps);
+        let t = 1.0;
+        let s = sealed.offset(t);
+        let slip = |c: &Contact, at: [f64; 2]| {
+            let r = c.obstacle.at(at[0], at[1]).height;
+            let x = [at[0] + s[0], at[1] + s[1], r + s[2] - 1e-6];
+            let mut committed = c.rest_state(x, 3, t);
+            committed.anchor[0] -= 1e-4; // slid 0.1 mm since the last step: slipping
+            c.slip(x, 3, t, 0.5, &committed).unwrap()
+        };
+        // between the caps (ρ = 1.4 mm > R): water
+        let water = slip(&sealed, [1.5e-3, 1.5e-3]);
+        assert!(water.force.iter().all(|f| *f == 0.0) && water.dissipated == 0.0);
+        // near a cap's top (ρ = 0.2 mm: r = −2e-5 m, far above the water level)
+        let (wet_top, dry_top) = (slip(&sealed, [0.2e-3, 0.0]), slip(&dry, [0.2e-3, 0.0]));
+        assert!(wet_top.slipping && wet_top.force[0].abs() > 0.0);
+        assert_eq!(wet_top.force, dry_top.force);
     }
 
     /// The seal is max(r, level) rounded over δ: never below either, within δ/4 of the max
