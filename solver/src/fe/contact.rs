@@ -579,7 +579,6 @@ impl Contact {
     /// slipping, with $e = T^{tr}/\lvert T^{tr}\rvert$,
     /// $\partial T/\partial x = e\,(\partial g/\partial x)^T + (g/\lvert T^{tr}\rvert)(I - ee^T)\,\partial T^{tr}/\partial x$.
     /// `None` without friction.
-    #[allow(non_snake_case)]
     pub fn slip(
         &self,
         x: [f64; 3],
@@ -588,8 +587,22 @@ impl Contact {
         multiplier: f64,
         committed: &SlipState,
     ) -> Option<SlipResponse> {
+        self.slip_at(x, dim, t, multiplier, committed, self.gap(x, dim, t))
+    }
+
+    /// [`Contact::slip`] with the node's constraint (φ, ∇φ, ∇²φ) of [`Contact::gap`] at x
+    /// already evaluated (the assembly has it from the normal contact).
+    #[allow(non_snake_case)]
+    pub fn slip_at(
+        &self,
+        x: [f64; 3],
+        dim: usize,
+        t: f64,
+        multiplier: f64,
+        committed: &SlipState,
+        (phi, G, H): (f64, [f64; 3], [[f64; 3]; 3]),
+    ) -> Option<SlipResponse> {
         let coulomb = self.coulomb?;
-        let (phi, G, H) = self.gap(x, dim, t);
         let t_n = multiplier - self.penalty * phi;
         let rest = SlipResponse {
             force: [0.0; 3],

@@ -651,7 +651,14 @@ impl Model {
                 // Coulomb friction: T on the rubber, tangent −∂T/∂x split into its
                 // symmetric part (the pattern's lower triangle) and antisymmetric part.
                 let slip = match ci.slip.get(j) {
-                    Some(committed) => c.slip(x, dim, ci.time, ci.multipliers[j], committed),
+                    Some(committed) => c.slip_at(
+                        x,
+                        dim,
+                        ci.time,
+                        ci.multipliers[j],
+                        committed,
+                        (phi, grad, hess),
+                    ),
                     None => None,
                 };
                 if let Some(sr) = &slip {
