@@ -1,7 +1,8 @@
 //! Stress (issue #5): over random valid tire-film scenes — speeds 5–100 m/s, standing water
 //! 0.1–20 mm, inflation 100–400 kPa, pavement roughness 0–3 mm rms — a run either converges
 //! with finite forces, a closed water balance and p ≥ 0, or returns a typed
-//! `WetError::NotConverged` / `Singular` whose residual history is finite: never a panic,
+//! `WetError` (`NotConverged`, `Singular`, or a failed pseudo-transient fallback carrying
+//! both failures) whose residual histories are finite: never a panic,
 //! never NaN, never an `InvalidInput` for valid input. Coarse grids (8–12 cells, 12–16 steps)
 //! keep the case count affordable (24 cases ≈ 4 s; with the fixed seed 22 converge and the 2
 //! others, both rough, fail typed).
@@ -22,6 +23,27 @@ fn typed(e: &WetError) -> Result<(), TestCaseError> {
             prop_assert!(!residual.is_nan(), "residual NaN: {e}");
             prop_assert!(history.iter().all(|r| !r.is_nan()), "NaN in history: {e}");
             Ok(())
+        }
+        WetError::MarchFailed {
+            steady_residual,
+            history,
+            dt,
+            last,
+            ..
+        } => {
+            prop_assert!(
+                !steady_residual.is_nan() && !dt.is_nan(),
+                "NaN in the march: {e}"
+            );
+            prop_assert!(history.iter().all(|r| !r.is_nan()), "NaN in history: {e}");
+            typed(last)
+        }
+        WetError::FallbackFailed {
+            continuation,
+            march,
+        } => {
+            typed(continuation)?;
+            typed(march)
         }
         WetError::Singular { .. } => Ok(()),
         WetError::InvalidInput { .. } => {

@@ -221,10 +221,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     speed,
                     forces: None,
                     drag_std_error: None,
-                    iterations: match &e {
-                        WetError::NotConverged { iterations, .. } => *iterations,
-                        _ => 0,
-                    },
+                    iterations: e.iterations(),
                     error: Some(e),
                     field: None,
                     cells,

@@ -22,6 +22,36 @@ pub enum WetError {
         history: Vec<f64>,
     },
 
+    /// The pseudo-transient march ([`crate::wet::steady::pseudo_transient`]) did not reach
+    /// the steady film: its step budget ran out, or ΔT fell to 1e-6 of its start after
+    /// repeated failures.
+    #[error(
+        "wet tire film: the pseudo-transient march stopped after {steps} steps (ΔT = {dt:e}) at a steady residual of {steady_residual:e}; its last failing solve: {last}"
+    )]
+    MarchFailed {
+        /// Pseudo-time steps tried, failed ones included.
+        steps: usize,
+        /// The last ΔT tried (dimensionless).
+        dt: f64,
+        /// Scaled steady residual (max norm) of the last accepted state.
+        steady_residual: f64,
+        /// Scaled steady residual after the start and after each accepted step.
+        history: Vec<f64>,
+        /// Newton iterations spent by the march in total.
+        iterations: usize,
+        /// The last solve of the march that failed (a pseudo-time step or the steady
+        /// solve tried from the state reached).
+        last: Box<WetError>,
+    },
+
+    /// A continuation of the steady start stalled and the pseudo-transient march tried as
+    /// its fallback failed too: both failures, the continuation's first.
+    #[error("{continuation}; the pseudo-transient fallback failed too: {march}")]
+    FallbackFailed {
+        continuation: Box<WetError>,
+        march: Box<WetError>,
+    },
+
     /// The Jacobian could not be factorised.
     #[error("wet tire film: singular Jacobian ({reason})")]
     Singular { reason: String },
@@ -33,4 +63,20 @@ pub enum WetError {
         value: f64,
         allowed: String,
     },
+}
+
+impl WetError {
+    /// Newton iterations the failed solve spent, over every stage the error covers (0 where
+    /// the failure was not a Newton solve's).
+    pub fn iterations(&self) -> usize {
+        match self {
+            WetError::NotConverged { iterations, .. } => *iterations,
+            WetError::MarchFailed { iterations, .. } => *iterations,
+            WetError::FallbackFailed {
+                continuation,
+                march,
+            } => continuation.iterations() + march.iterations(),
+            WetError::Singular { .. } | WetError::InvalidInput { .. } => 0,
+        }
+    }
 }

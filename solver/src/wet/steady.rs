@@ -26,6 +26,9 @@ pub struct SteadySettings {
     /// continuation of a rough start stalls (its increment below 1/256), march onto the
     /// rough pavement from the last converged one (default true; session 10).
     pub pseudo_transient: bool,
+    /// Steps the pseudo-transient march may take, failed ones included (default
+    /// [`PSEUDO_TRANSIENT_STEPS`]).
+    pub pseudo_transient_steps: usize,
 }
 
 impl Default for SteadySettings {
@@ -38,6 +41,7 @@ impl Default for SteadySettings {
             continuation_start: 1e-4,
             continuation_factor: 10.0,
             pseudo_transient: true,
+            pseudo_transient_steps: PSEUDO_TRANSIENT_STEPS,
         }
     }
 }
@@ -267,10 +271,10 @@ fn continuation(
                 }
                 if factor < 1.05 {
                     // the continuation cannot pass this λ: march to the target instead
-                    // (the continuation's error is the one reported if that fails too)
+                    // (if that fails too, both failures are reported)
                     let marched =
                         pseudo_transient(t, roughness, &state, settings, &mut patterns.wet)
-                            .map_err(|_| e)?;
+                            .map_err(|m| fallback_failed(e, m))?;
                     iterations += marched.iterations;
                     pseudo_steps = marched.steps;
                     stages.push((t.lambda, marched.iterations));
@@ -301,6 +305,14 @@ pub const PSEUDO_TRANSIENT_STEPS: usize = 200;
 /// state it has reached (skid's choice: on wet-width's 85 mm point the steady solve
 /// converged from there in 2–3 Newton iterations, docs/models/wet.md).
 pub const PSEUDO_TRANSIENT_SWITCH: f64 = 1e-3;
+
+/// Both failures of a continuation whose pseudo-transient fallback failed too.
+fn fallback_failed(continuation: WetError, march: WetError) -> WetError {
+    WetError::FallbackFailed {
+        continuation: Box::new(continuation),
+        march: Box::new(march),
+    }
+}
 
 /// What the pseudo-transient fallback reached.
 #[derive(Debug, Clone)]
@@ -343,10 +355,13 @@ pub fn pseudo_transient(
     let mut dt = dt_start;
     let mut state = start.clone();
     let mut r_prev = residual_norm(&steady_sys, &state);
+    let mut history = vec![r_prev];
     let mut next_attempt = PSEUDO_TRANSIENT_SWITCH;
     let mut iterations = 0;
     let mut last_error = None;
-    for n in 1..=PSEUDO_TRANSIENT_STEPS {
+    let mut steps = 0;
+    for n in 1..=settings.pseudo_transient_steps {
+        steps = n;
         if r_prev < next_attempt {
             match solve(&steady_sys, &state, &settings.newton, pattern, "steady", 0) {
                 Ok((s, rep)) => {
@@ -358,9 +373,8 @@ pub fn pseudo_transient(
                     })
                 }
                 Err(e) => {
-                    if let WetError::NotConverged { iterations: i, .. } = &e {
-                        iterations += i;
-                    }
+                    iterations += e.iterations();
+                    last_error = Some(e);
                     next_attempt = r_prev / 10.0;
                 }
             }
@@ -391,11 +405,10 @@ pub fn pseudo_transient(
                 dt *= grow;
                 state = s;
                 r_prev = r;
+                history.push(r);
             }
             Err(e) => {
-                if let WetError::NotConverged { iterations: i, .. } = &e {
-                    iterations += i;
-                }
+                iterations += e.iterations();
                 last_error = Some(e);
                 dt *= 0.25;
                 if dt < 1e-6 * dt_start {
@@ -404,14 +417,22 @@ pub fn pseudo_transient(
             }
         }
     }
-    Err(last_error.unwrap_or(WetError::NotConverged {
+    let last = last_error.unwrap_or(WetError::NotConverged {
         stage: "pseudo-transient",
-        step: PSEUDO_TRANSIENT_STEPS,
+        step: steps,
         lambda: t.lambda,
-        iterations,
+        iterations: 0,
         residual: r_prev,
-        history: vec![r_prev],
-    }))
+        history: vec![],
+    });
+    Err(WetError::MarchFailed {
+        steps,
+        dt,
+        steady_residual: r_prev,
+        history,
+        iterations,
+        last: Box::new(last),
+    })
 }
 
 /// Continue a converged state from the pavement `from` to `to` (dimensionless heights) by
@@ -468,7 +489,7 @@ fn continue_pavement(
                     }
                     let start = state.lifted_over(template.film, to);
                     let marched = pseudo_transient(template.film, to, &start, settings, pattern)
-                        .map_err(|_| e)?;
+                        .map_err(|m| fallback_failed(e, m))?;
                     return Ok((
                         marched.state,
                         iterations + marched.iterations,
@@ -606,6 +627,67 @@ mod tests {
         let marched = pseudo_transient(&t, &r, &start, &settings, &mut None).unwrap();
         assert!(marched.steps > 0, "no time step taken");
         assert_same_film(&t, &r, &marched.state, &cont);
+    }
+
+    /// A rough start that neither the pavement continuation nor the pseudo-transient march
+    /// can reach (16², 30 mph, a deterministic ±500 H_min pavement — 5 mm, far beyond any
+    /// road; the march held to 4 steps) reports both failures as data: the continuation's
+    /// error exactly as it is without the fallback, the march's steps, its steady-residual
+    /// history and its last failing solve, and the Newton iterations of both.
+    #[test]
+    fn failed_fallback_reports_both_failures() {
+        let t = marching_film();
+        let r: Vec<f64> = (0..t.len())
+            .map(|k| {
+                let mut z = (k as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+                z ^= z >> 29;
+                z = z.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                z ^= z >> 32;
+                500.0 * t.min_film * ((z % 1000) as f64 / 500.0 - 1.0)
+            })
+            .collect();
+        let settings = SteadySettings {
+            pseudo_transient_steps: 4,
+            ..SteadySettings::default()
+        };
+        let e = steady(&t, &r, &settings, &mut Patterns::default()).unwrap_err();
+        let WetError::FallbackFailed {
+            continuation,
+            march,
+        } = &e
+        else {
+            panic!("expected FallbackFailed, got {e}");
+        };
+        let without = steady(
+            &t,
+            &r,
+            &SteadySettings {
+                pseudo_transient: false,
+                ..settings
+            },
+            &mut Patterns::default(),
+        )
+        .unwrap_err();
+        assert_eq!(**continuation, without, "the continuation's error changed");
+        let WetError::MarchFailed {
+            steps,
+            history,
+            steady_residual,
+            iterations,
+            last,
+            ..
+        } = &**march
+        else {
+            panic!("expected MarchFailed, got {march}");
+        };
+        assert_eq!(*steps, 4);
+        assert!(!history.is_empty() && history.iter().all(|r| r.is_finite()));
+        assert_eq!(*steady_residual, *history.last().unwrap());
+        assert!(matches!(**last, WetError::NotConverged { .. }), "{last}");
+        assert!(*iterations >= last.iterations() && *iterations > 0);
+        assert_eq!(e.iterations(), without.iterations() + iterations);
+        let text = e.to_string();
+        assert!(text.starts_with(&without.to_string()) && text.contains("pseudo-transient march"));
     }
 
     /// A crowned tire (issue #5: "flat or crowned across"): the undeformed surface rises
