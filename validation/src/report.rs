@@ -467,6 +467,7 @@ fn point_analyses(set_point: &skid_spec::Scene, r: &PointResult) -> Map<String, 
                     "contact_load_n": w.iter().map(|p| p.forces.map(|f| f.contact_load)).collect::<Vec<_>>(),
                     "converged": w.iter().map(|p| p.error.is_none()).collect::<Vec<_>>(),
                     "errors": w.iter().map(|p| p.error.as_ref().map(|e| e.to_string())).collect::<Vec<_>>(),
+                    "failures": w.iter().map(|p| p.error.as_ref().map(wet_failure)).collect::<Vec<_>>(),
                 })
             }),
             Analysis::Wet => r.film.as_ref().map(|f| {
@@ -574,4 +575,108 @@ pub fn summary_of(set: &SceneSet, outputs: &[PointOutput], version: &str) -> Val
         Value::Array(outputs[0].unavailable.clone()),
     );
     Value::Object(m)
+}
+
+/// A failed tire-film solve as data for `summary.json` (the `failures` entry of its speed):
+/// the error's kind and fields, residual histories included, a fallback's failures nested
+/// (`errors` holds the same as one message). A non-finite history entry is JSON `null`.
+fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
+    use skid_solver::wet::WetError;
+    match e {
+        WetError::NotConverged {
+            stage,
+            step,
+            lambda,
+            iterations,
+            residual,
+            history,
+        } => json!({
+            "kind": "not_converged",
+            "stage": stage,
+            "step": step,
+            "lambda": lambda,
+            "iterations": iterations,
+            "residual": residual,
+            "history": history,
+        }),
+        WetError::MarchFailed {
+            steps,
+            dt,
+            steady_residual,
+            history,
+            iterations,
+            last,
+        } => json!({
+            "kind": "march_failed",
+            "steps": steps,
+            "dt": dt,
+            "steady_residual": steady_residual,
+            "steady_history": history,
+            "iterations": iterations,
+            "last": wet_failure(last),
+        }),
+        WetError::FallbackFailed {
+            continuation,
+            march,
+        } => json!({
+            "kind": "fallback_failed",
+            "continuation": wet_failure(continuation),
+            "march": wet_failure(march),
+        }),
+        WetError::Singular { reason } => json!({ "kind": "singular", "reason": reason }),
+        WetError::InvalidInput {
+            parameter,
+            value,
+            allowed,
+        } => json!({
+            "kind": "invalid_input",
+            "parameter": parameter,
+            "value": value,
+            "allowed": allowed,
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skid_solver::wet::WetError;
+
+    /// A failed fallback's two failures nest in `summary.json` as the error nests, every
+    /// field kept, and a non-finite history entry becomes `null` (JSON has no NaN).
+    #[test]
+    fn wet_failure_nests_a_failed_fallback() {
+        let e = WetError::FallbackFailed {
+            continuation: Box::new(WetError::NotConverged {
+                stage: "steady",
+                step: 0,
+                lambda: 2e-5,
+                iterations: 1,
+                residual: f64::NAN,
+                history: vec![3.0, f64::NAN],
+            }),
+            march: Box::new(WetError::MarchFailed {
+                steps: 4,
+                dt: 0.25,
+                steady_residual: 0.5,
+                history: vec![2.0, 0.5],
+                iterations: 7,
+                last: Box::new(WetError::Singular {
+                    reason: "no pivot".into(),
+                }),
+            }),
+        };
+        let v = wet_failure(&e);
+        assert_eq!(v["kind"], json!("fallback_failed"));
+        assert_eq!(v["continuation"]["kind"], json!("not_converged"));
+        assert_eq!(v["continuation"]["history"], json!([3.0, null]));
+        assert_eq!(v["continuation"]["residual"], Value::Null);
+        assert_eq!(v["march"]["steps"], json!(4));
+        assert_eq!(v["march"]["steady_history"], json!([2.0, 0.5]));
+        assert_eq!(v["march"]["iterations"], json!(7));
+        assert_eq!(
+            v["march"]["last"],
+            json!({"kind": "singular", "reason": "no pivot"})
+        );
+    }
 }

@@ -1091,3 +1091,57 @@ fn a_directory_does_not_shadow_a_canonical_scene() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("not-a-scene"));
 }
+
+/// A speed whose rough transient does not converge is a row with `converged = false` and
+/// empty force cells, and `summary.json` carries its failure as data: kind, stage, step and
+/// the residual history (one entry per Newton iteration plus the start, all finite, the
+/// last equal to the reported residual) beside the one-line message (issue #5: "a typed
+/// error with the residual history"). The 3 mm rms point of `wet-roughness` at `ci` fails
+/// its first transient steps (docs/models/wet.md).
+#[test]
+fn failed_wet_point_reports_its_history() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/wet-roughness.yaml"),
+    )
+    .unwrap();
+    let one = scene.replace(
+        "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
+        "values: [3 mm]",
+    );
+    assert_ne!(one, scene, "the scene's sweep line changed");
+    std::fs::write(dir.path().join("s.yaml"), one).unwrap();
+    let o = run_ci(dir.path(), "s.yaml");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = summary(&dir.path().join("o"), "wet-roughness");
+    let wet = &s["points"][0]["wet"];
+    assert_eq!(wet["converged"], serde_json::json!([false]));
+    let f = &wet["failures"][0];
+    assert_eq!(f["kind"], serde_json::json!("not_converged"), "{f}");
+    assert_eq!(f["stage"], serde_json::json!("transient"));
+    assert!(f["step"].as_u64().unwrap() >= 1);
+    let history: Vec<f64> = f["history"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().expect("finite history entry"))
+        .collect();
+    assert_eq!(history.len() as u64, f["iterations"].as_u64().unwrap() + 1);
+    assert_eq!(Some(*history.last().unwrap()), f["residual"].as_f64());
+    assert!(wet["errors"][0]
+        .as_str()
+        .unwrap()
+        .contains("did not converge"));
+    let csv = std::fs::read_to_string(dir.path().join("o/wet-roughness/wet.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    let cell = |name: &str| row[header.iter().position(|h| *h == name).unwrap()];
+    assert_eq!(cell("converged"), "false");
+    assert_eq!(cell("total_drag_n"), "");
+    for c in &row {
+        assert!(
+            c.parse::<f64>().map_or(true, f64::is_finite),
+            "non-finite cell {c}"
+        );
+    }
+}
