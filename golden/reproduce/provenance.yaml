@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: 2540dcd0bb6df3ae7962116c4143a064c405017e
+commit: b4f7c22894ad7fbac230f8047143332a7a334583
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

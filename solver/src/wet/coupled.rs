@@ -29,7 +29,8 @@
 //! Convergence: the max-norm of the scaled residual below the tolerance.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::lu::{factorize_symbolic_lu, NumericLu, SymbolicLu};
+use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuSymbolicParams, NumericLu, SymbolicLu};
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Mat, Par};
 
@@ -642,8 +643,14 @@ impl Pattern {
         let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
             .map_err(|e| sing(format!("{e:?}")))?;
         let slots = crate::sparse::csc_slots(&symbolic, &pairs).map_err(sing)?;
-        let lu = factorize_symbolic_lu(symbolic.as_ref(), Default::default())
-            .map_err(|e| sing(format!("{e:?}")))?;
+        let lu = factorize_symbolic_lu(
+            symbolic.as_ref(),
+            LuSymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .map_err(|e| sing(format!("{e:?}")))?;
         let par = Par::Seq;
         let scratch = MemBuffer::new(
             lu.factorize_numeric_lu_scratch::<f64>(par, Default::default())
