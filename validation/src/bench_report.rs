@@ -192,7 +192,18 @@ pub fn table(criterion_dir: &Path) -> Result<String, RunError> {
     Ok(s)
 }
 
-/// Replace the marked block of `doc` with `table`.
+/// The bench id of a table row (`| \`id\` | …`), `None` for any other line.
+fn row_id(line: &str) -> Option<&str> {
+    line.strip_prefix("| `")?.split('`').next()
+}
+
+/// Marks a row carried over from the previous report.
+const CARRIED: &str = " †";
+
+/// Replace the marked block of `doc` with `table`, keeping the rows of benches that `table`
+/// has no estimate for — a partial run (`cargo bench --bench wet`, or a fresh `target/`)
+/// must not drop the others. Such rows are marked † (once) and sorted in with the fresh
+/// ones, and a line under the table says that they were not re-measured.
 pub fn splice(doc: &str, table: &str) -> Result<String, RunError> {
     let (start, end) = ("<!-- bench-report:start -->", "<!-- bench-report:end -->");
     let (Some(i), Some(j)) = (doc.find(start), doc.find(end)) else {
@@ -200,7 +211,56 @@ pub fn splice(doc: &str, table: &str) -> Result<String, RunError> {
             "the document has no `{start}` … `{end}` block"
         )));
     };
-    Ok(format!("{}{start}\n{table}{}", &doc[..i], &doc[j..]))
+    let fresh: Vec<&str> = table.lines().filter(|l| row_id(l).is_some()).collect();
+    let carried: Vec<String> = doc[i + start.len()..j]
+        .lines()
+        .filter(|l| row_id(l).is_some_and(|id| fresh.iter().all(|f| row_id(f) != Some(id))))
+        .map(|l| {
+            if l.ends_with(&format!("{CARRIED} |")) {
+                l.to_owned()
+            } else {
+                format!(
+                    "{}{CARRIED} |",
+                    l.trim_end().trim_end_matches('|').trim_end()
+                )
+            }
+        })
+        .collect();
+    let mut rows: Vec<&str> = fresh
+        .iter()
+        .copied()
+        .chain(carried.iter().map(|s| s.as_str()))
+        .collect();
+    rows.sort_by_key(|l| row_id(l));
+    let mut out = String::new();
+    let mut placed = false;
+    for line in table.lines() {
+        if row_id(line).is_some() {
+            if !placed {
+                for r in &rows {
+                    out.push_str(r);
+                    out.push('\n');
+                }
+                placed = true;
+            }
+        } else {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    if !placed {
+        for r in &rows {
+            out.push_str(r);
+            out.push('\n');
+        }
+    }
+    if !carried.is_empty() {
+        out.push_str(
+            "\n† not re-measured by the run that wrote this table: carried from the previous \
+             report (its date and machine are in the text above the table).\n",
+        );
+    }
+    Ok(format!("{}{start}\n{out}{}", &doc[..i], &doc[j..]))
 }
 
 #[cfg(test)]
@@ -222,5 +282,30 @@ mod tests {
                 && out.ends_with("<!-- bench-report:end -->\nb\n")
         );
         assert!(splice("no markers", &t).is_err());
+    }
+
+    /// A partial run keeps the rows it did not measure, marked † once, sorted in by id; a
+    /// re-measured row replaces the old one and loses its mark.
+    #[test]
+    fn splice_keeps_rows_it_did_not_measure() {
+        let doc = "<!-- bench-report:start -->\nMachine: old.\n\n| bench | what | target | measured median (95 % CI) |\n| --- | --- | --- | --- |\n| `a_old` | x | — | 1 ms (1 ms–1 ms) |\n| `m_both` | y | — | 5 ms (5 ms–5 ms) † |\n<!-- bench-report:end -->\n";
+        let table = "Machine: new.\n\n| bench | what | target | measured median (95 % CI) |\n| --- | --- | --- | --- |\n| `m_both` | y | — | 4 ms (4 ms–4 ms) |\n| `z_new` | z | — | 2 ms (2 ms–2 ms) |\n";
+        let out = splice(doc, table).unwrap();
+        let rows: Vec<&str> = out.lines().filter(|l| row_id(l).is_some()).collect();
+        assert_eq!(
+            rows,
+            [
+                "| `a_old` | x | — | 1 ms (1 ms–1 ms) † |",
+                "| `m_both` | y | — | 4 ms (4 ms–4 ms) |",
+                "| `z_new` | z | — | 2 ms (2 ms–2 ms) |",
+            ]
+        );
+        assert!(out.contains("Machine: new.") && out.contains("† not re-measured"));
+        // spliced again, nothing changes (the mark is not doubled)
+        assert_eq!(splice(&out, table).unwrap(), out);
+        // a full run leaves no mark and no note
+        let full = "Machine: new.\n\n| bench | what | target | measured median (95 % CI) |\n| --- | --- | --- | --- |\n| `a_old` | x | — | 1 ms (1 ms–1 ms) |\n| `m_both` | y | — | 4 ms (4 ms–4 ms) |\n| `z_new` | z | — | 2 ms (2 ms–2 ms) |\n";
+        let clean = splice(&out, full).unwrap();
+        assert!(!clean.contains('†'), "{clean}");
     }
 }
