@@ -295,6 +295,10 @@ fn wet_value(sc: &Scene) -> Value {
         .put("min_film", q(w.min_film, D::Length))
         .opt("inlet_length", w.inlet_length.map(|x| q(x, D::Length)))
         .put("tolerance", q(w.tolerance, D::Dimensionless))
+        .put(
+            "max_iterations",
+            Value::Number((w.max_iterations as u64).into()),
+        )
         .done()
 }
 

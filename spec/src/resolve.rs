@@ -122,8 +122,10 @@ pub struct WetNumerics {
     pub min_film: f64,
     /// Tire: patch centre to domain inlet (m); `None` = half the patch length.
     pub inlet_length: Option<f64>,
-    /// Tire: Newton tolerance (steady; transient steps 100× it).
+    /// Tire: Newton tolerance (the steady solve and every transient step).
     pub tolerance: f64,
+    /// Tire: Newton iterations allowed per solve.
+    pub max_iterations: usize,
 }
 
 fn resolve_wet_numerics(
@@ -271,6 +273,7 @@ fn resolve_wet_numerics(
         min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
         inlet_length: q(&w.inlet_length, "inlet_length")?,
         tolerance: q(&w.tolerance, "tolerance")?.expect("numerics.wet.tolerance has a default"),
+        max_iterations: int_field(w.max_iterations, "numerics.wet.max_iterations", 60)?,
     })
 }
 

@@ -139,6 +139,7 @@ pub struct RawWetNumerics {
     pub min_film: Option<RawQuantity>,
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,
+    pub max_iterations: Option<u64>,
 }
 
 /// A numerics count given once (`grid: 40`, both levels) or per resolution level

@@ -127,7 +127,8 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
 pub const TRANSIENT_TOLERANCE_FACTOR: f64 = 1.0;
 
 /// The scene's solver settings for a film of `nx` cells along x: the steady solve at
-/// `numerics.wet.tolerance`, and a transient of `steps` steps at
+/// `numerics.wet.tolerance` with `numerics.wet.max_iterations` Newton iterations per solve,
+/// and a transient of `steps` steps at
 /// [`TRANSIENT_TOLERANCE_FACTOR`] times it per step, averaged after one domain crossing,
 /// one halving level allowed.
 pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, TransientSettings) {
@@ -135,7 +136,7 @@ pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, Tran
     let steady = SteadySettings {
         newton: NewtonSettings {
             tolerance,
-            max_iterations: 60,
+            max_iterations: scene.numerics.wet.max_iterations,
         },
         ..SteadySettings::default()
     };
@@ -145,7 +146,7 @@ pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, Tran
         steady,
         newton: NewtonSettings {
             tolerance: TRANSIENT_TOLERANCE_FACTOR * tolerance,
-            max_iterations: 60,
+            max_iterations: scene.numerics.wet.max_iterations,
         },
         max_halvings: 1,
     };

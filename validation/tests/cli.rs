@@ -53,6 +53,11 @@ fn bad_inputs_exit_2_and_write_nothing() {
             "water.viscosity",
         ),
         ("spacing: 0.5 mm", "spacing: 0 mm", "pavement.spacing"),
+        (
+            "analyses: [texture, hydroplaning]",
+            "analyses: [texture, hydroplaning]\nnumerics: { wet: { max_iterations: 0 } }",
+            "numerics.wet.max_iterations",
+        ),
         ("6.5 mm", ".nan", "water.depth"),
         ("6.5 mm", ".inf", "water.depth"),
         ("[30 mph, 40 mph]", "[]", "conditions.speed"),
@@ -1097,7 +1102,8 @@ fn a_directory_does_not_shadow_a_canonical_scene() {
 /// the residual history (one entry per Newton iteration plus the start, all finite, the
 /// last equal to the reported residual) beside the one-line message (issue #5: "a typed
 /// error with the residual history"). The 3 mm rms point of `wet-roughness` at `ci` fails
-/// its first transient steps (docs/models/wet.md).
+/// its first transient steps (docs/models/wet.md); the scene's `numerics.wet.max_iterations`
+/// (25 here) is the failing solve's budget.
 #[test]
 fn failed_wet_point_reports_its_history() {
     let dir = tempfile::tempdir().unwrap();
@@ -1105,11 +1111,24 @@ fn failed_wet_point_reports_its_history() {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/wet-roughness.yaml"),
     )
     .unwrap();
-    let one = scene.replace(
-        "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
-        "values: [3 mm]",
+    let one = scene
+        .replace(
+            "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
+            "values: [3 mm]",
+        )
+        .replace(
+            "steps: { full: 120 } }",
+            "steps: { full: 120 }, max_iterations: 25 }",
+        );
+    assert_eq!(
+        one.matches("[3 mm]").count(),
+        1,
+        "the scene's sweep line changed"
     );
-    assert_ne!(one, scene, "the scene's sweep line changed");
+    assert!(
+        one.contains("max_iterations: 25"),
+        "the scene's numerics line changed"
+    );
     std::fs::write(dir.path().join("s.yaml"), one).unwrap();
     let o = run_ci(dir.path(), "s.yaml");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -1126,6 +1145,7 @@ fn failed_wet_point_reports_its_history() {
         .iter()
         .map(|v| v.as_f64().expect("finite history entry"))
         .collect();
+    assert_eq!(f["iterations"], serde_json::json!(25));
     assert_eq!(history.len() as u64, f["iterations"].as_u64().unwrap() + 1);
     assert_eq!(Some(*history.last().unwrap()), f["residual"].as_f64());
     assert!(wet["errors"][0]
