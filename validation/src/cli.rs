@@ -265,6 +265,14 @@ fn cmd_run(cli: &Cli, names: &[String], out: &Path, lvl: Option<LevelArg>) -> Ex
                             u.message
                         );
                     }
+                    let wet: Vec<_> = r.iter().filter_map(|p| p.wet.as_ref()).flatten().collect();
+                    let failed = wet.iter().filter(|w| w.error.is_some()).count();
+                    if failed > 0 {
+                        eprintln!(
+                            "warning: wet: {failed} of {} speeds did not converge (rows with converged = false in wet.csv; each failure, residual history included, under `failures` in summary.json)",
+                            wet.len()
+                        );
+                    }
                 }
             }
             Err(e) => {

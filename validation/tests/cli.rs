@@ -1103,7 +1103,7 @@ fn a_directory_does_not_shadow_a_canonical_scene() {
 /// last equal to the reported residual) beside the one-line message (issue #5: "a typed
 /// error with the residual history"). The 3 mm rms point of `wet-roughness` at `ci` fails
 /// its first transient steps (docs/models/wet.md); the scene's `numerics.wet.max_iterations`
-/// (25 here) is the failing solve's budget.
+/// (25 here) is the failing solve's budget, and `skid run` warns on stderr.
 #[test]
 fn failed_wet_point_reports_its_history() {
     let dir = tempfile::tempdir().unwrap();
@@ -1130,8 +1130,17 @@ fn failed_wet_point_reports_its_history() {
         "the scene's numerics line changed"
     );
     std::fs::write(dir.path().join("s.yaml"), one).unwrap();
-    let o = run_ci(dir.path(), "s.yaml");
+    let o = run_in(
+        dir.path(),
+        &["run", "s.yaml", "--level", "ci", "--out", "o"],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // the run says so on stderr (not with --quiet)
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("warning: wet: 1 of 1 speeds did not converge"),
+        "{stderr}"
+    );
     let s = summary(&dir.path().join("o"), "wet-roughness");
     let wet = &s["points"][0]["wet"];
     assert_eq!(wet["converged"], serde_json::json!([false]));
