@@ -358,6 +358,7 @@ fn fig_wet_drag(
     };
     let mut total_se = Vec::new();
     let mut rows = 0;
+    let mut failed = Vec::new();
     for (pt, res) in set.points.iter().zip(&r) {
         let wet = res
             .wet
@@ -368,6 +369,10 @@ fn fig_wet_drag(
             let x = x_of(pt, w);
             let cell = |v: Option<f64>| v.map_or(crate::table::Cell::Missing, Into::into);
             let f = w.forces;
+            if let Some(e) = &w.error {
+                let unit = x_column.rsplit('_').next().unwrap_or("");
+                failed.push(format!("{x} {unit}: {}", failed_where(e)));
+            }
             worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
             if let Some(f) = f {
                 c.total.push((x, f.total_drag()));
@@ -388,8 +393,9 @@ fn fig_wet_drag(
     }
     let agreement = if c.total.len() < rows {
         format!(
-            "cannot tell: {} of {rows} points did not converge",
-            rows - c.total.len()
+            "cannot tell: {} of {rows} points did not converge ({})",
+            rows - c.total.len(),
+            failed.join("; ")
         )
     } else {
         verdict(&c)
@@ -415,6 +421,27 @@ fn fig_wet_drag(
         agreement,
         error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the steady smooth film's drag varies ±2 % over 24–96 cells without an asymptotic order yet (docs/reports/convergence.md); the rough transient's grid and time-step ladders are Figs. 3.13a/b"),
     })
+}
+
+/// Where a wet solve failed, in a few words for the report (the whole error is in the
+/// scene's summary.json).
+fn failed_where(e: &skid_solver::wet::WetError) -> String {
+    use skid_solver::wet::WetError;
+    match e {
+        WetError::NotConverged { stage, step, .. } if *step > 0 => {
+            format!("{stage} step {step}")
+        }
+        WetError::NotConverged { stage, .. } => format!("{stage} start"),
+        WetError::FallbackFailed { continuation, .. } => {
+            format!(
+                "{}, its pseudo-transient fallback too",
+                failed_where(continuation)
+            )
+        }
+        WetError::MarchFailed { steps, .. } => format!("pseudo-transient march, {steps} steps"),
+        WetError::Singular { .. } => "singular Jacobian".into(),
+        WetError::InvalidInput { parameter, .. } => format!("invalid {parameter}"),
+    }
 }
 
 fn rising(v: &[(f64, f64)]) -> bool {
@@ -1244,4 +1271,47 @@ fn write_tree(out: &Path, files: &[(String, String)]) -> Result<PathBuf, RunErro
         std::fs::rename(&from, dir.join(n)).map_err(RunError::io(&from))?;
     }
     Ok(dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skid_solver::wet::WetError;
+
+    fn not_converged(stage: &'static str, step: usize) -> WetError {
+        WetError::NotConverged {
+            stage,
+            step,
+            lambda: 1e-5,
+            iterations: 60,
+            residual: 1.0,
+            history: vec![2.0, 1.0],
+        }
+    }
+
+    /// The report names where each failed point stopped: a transient step by number, a
+    /// steady failure as the start, a failed fallback after its continuation.
+    #[test]
+    fn failed_where_names_the_stage() {
+        assert_eq!(
+            failed_where(&not_converged("transient", 7)),
+            "transient step 7"
+        );
+        assert_eq!(failed_where(&not_converged("steady", 0)), "steady start");
+        let both = WetError::FallbackFailed {
+            continuation: Box::new(not_converged("steady", 0)),
+            march: Box::new(WetError::MarchFailed {
+                steps: 200,
+                dt: 0.1,
+                steady_residual: 0.05,
+                history: vec![1.0, 0.05],
+                iterations: 900,
+                last: Box::new(not_converged("pseudo-transient", 200)),
+            }),
+        };
+        assert_eq!(
+            failed_where(&both),
+            "steady start, its pseudo-transient fallback too"
+        );
+    }
 }
