@@ -90,6 +90,7 @@ proptest! {
                 steady: steady_settings,
                 newton: NewtonSettings { tolerance: 1e-6, max_iterations: 60 },
                 max_halvings: 1,
+                snapshot_step: None,
             };
             transient(&t, &strip, &settings).map(|run| {
                 (run.final_state.clone(), run.final_roughness.clone(), run.mass_error)

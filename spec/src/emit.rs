@@ -299,6 +299,10 @@ fn wet_value(sc: &Scene) -> Value {
             "max_iterations",
             Value::Number((w.max_iterations as u64).into()),
         )
+        .opt(
+            "snapshot_step",
+            w.snapshot_step.map(|k| Value::Number((k as u64).into())),
+        )
         .done()
 }
 

@@ -126,6 +126,9 @@ pub struct WetNumerics {
     pub tolerance: f64,
     /// Tire: Newton iterations allowed per solve.
     pub max_iterations: usize,
+    /// Tire: the transient step whose film `wet_field.csv` and the field plots show (0 = the
+    /// steady start); `None` = the last step.
+    pub snapshot_step: Option<usize>,
 }
 
 fn resolve_wet_numerics(
@@ -252,15 +255,31 @@ fn resolve_wet_numerics(
         ));
     }
     let q = |r: &Option<RawQuantity>, n: &str| qty(r.as_ref(), &format!("numerics.wet.{n}"));
+    let steps = int_field(
+        per_level(w.steps, level),
+        "numerics.wet.steps",
+        if ci { 24 } else { 1500 },
+    )?;
+    let snapshot_step = match per_level(w.snapshot_step, level) {
+        Some(k) if k as usize > steps => {
+            return Err(SpecError::invalid(
+                "numerics.wet.snapshot_step",
+                k,
+                format!(
+                "a step from 0 (the steady start) to numerics.wet.steps = {steps} at the {} level",
+                if ci { "ci" } else { "full" }
+            ),
+            ))
+        }
+        Some(k) => Some(k as usize),
+        None => None,
+    };
     Ok(WetNumerics {
         geometry,
         grid,
         wedge,
-        steps: int_field(
-            per_level(w.steps, level),
-            "numerics.wet.steps",
-            if ci { 24 } else { 1500 },
-        )?,
+        steps,
+        snapshot_step,
         roughness: w.roughness.unwrap_or(true),
         pavement_sampling: match choice(
             w.pavement_sampling.as_deref(),

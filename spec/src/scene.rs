@@ -140,6 +140,7 @@ pub struct RawWetNumerics {
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,
     pub max_iterations: Option<u64>,
+    pub snapshot_step: Option<PerLevel>,
 }
 
 /// A numerics count given once (`grid: 40`, both levels) or per resolution level

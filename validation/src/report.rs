@@ -377,7 +377,11 @@ pub fn point_output(sc: &skid_spec::Scene, k: usize, swept: bool, r: &PointResul
                 f.extend(crate::fe_sliding::files(s, &prefix));
             }
             if let Some(w) = &r.wet {
-                f.extend(crate::wet_tire::files(w, &prefix));
+                f.extend(crate::wet_tire::files(
+                    w,
+                    &prefix,
+                    sc.numerics.wet.snapshot_step,
+                ));
             }
             f
         },
@@ -468,6 +472,10 @@ fn point_analyses(set_point: &skid_spec::Scene, r: &PointResult) -> Map<String, 
                     "converged": w.iter().map(|p| p.error.is_none()).collect::<Vec<_>>(),
                     "errors": w.iter().map(|p| p.error.as_ref().map(|e| e.to_string())).collect::<Vec<_>>(),
                     "failures": w.iter().map(|p| p.error.as_ref().map(wet_failure)).collect::<Vec<_>>(),
+                    "field_step": match set_point.numerics.wet.snapshot_step {
+                        Some(k) if set_point.numerics.wet.steps > 0 && set_point.numerics.wet.roughness => k,
+                        _ => if set_point.numerics.wet.roughness { set_point.numerics.wet.steps } else { 0 },
+                    },
                 })
             }),
             Analysis::Wet => r.film.as_ref().map(|f| {

@@ -2,8 +2,8 @@
 //! coupled film – spring bed – load balance solve at each scene speed, steady over a
 //! smooth pavement (`steps: 0` or `roughness: false`) or transient over the scene's
 //! pavement moving one cell per step (§3.4.2). Writes `wet.csv` (the issue's columns, one
-//! row per speed) and `wet_field.csv` (the film at the end of the run, and its pressure
-//! averaged over the averaged steps).
+//! row per speed) and `wet_field.csv` (the film at the end of the run, or at
+//! `numerics.wet.snapshot_step`, and its pressure averaged over the averaged steps).
 
 use rayon::prelude::*;
 use skid_solver::surface::Surface;
@@ -27,7 +27,7 @@ pub struct WetPoint {
     pub iterations: usize,
     /// The typed failure, when the solve did not converge.
     pub error: Option<WetError>,
-    /// The film at the end of the run, on the nodes.
+    /// The film at the end of the run (or at `numerics.wet.snapshot_step`), on the nodes.
     pub field: Option<Field>,
     /// Cells along x and across.
     pub cells: (usize, usize),
@@ -149,6 +149,7 @@ pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, Tran
             max_iterations: scene.numerics.wet.max_iterations,
         },
         max_halvings: 1,
+        snapshot_step: scene.numerics.wet.snapshot_step,
     };
     (steady, transient)
 }
@@ -184,12 +185,17 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                         m,
                         Some(se.viscous_drag.hypot(se.pressure_drag)),
                         run.iterations.iter().sum(),
-                        field(
-                            &t,
-                            &run.final_state,
-                            &run.final_roughness,
-                            &run.mean_pressure,
-                        ),
+                        match &run.snapshot {
+                            Some(snap) => {
+                                field(&t, &snap.state, &snap.roughness, &run.mean_pressure)
+                            }
+                            None => field(
+                                &t,
+                                &run.final_state,
+                                &run.final_roughness,
+                                &run.mean_pressure,
+                            ),
+                        },
                         run.mass_error.max(run.run_mass_error),
                     )
                 })
@@ -395,7 +401,11 @@ pub fn tables(
 /// (`{prefix}wet_field_speed_NN.svg`, NN from 01 in speed order; issue #5's pressure-field
 /// plot): film pressure, solid-contact pressure and film thickness (log colour, the gap
 /// spans h_min to the inlet's millimetres). Speeds without a converged field have no file.
-pub fn files(points: &[WetPoint], prefix: &str) -> Vec<(String, String)> {
+pub fn files(
+    points: &[WetPoint],
+    prefix: &str,
+    snapshot_step: Option<usize>,
+) -> Vec<(String, String)> {
     use crate::plot::{heat_maps, Field as Panel};
     let mut out = Vec::new();
     for (k, p) in points.iter().enumerate() {
@@ -405,11 +415,12 @@ pub fn files(points: &[WetPoint], prefix: &str) -> Vec<(String, String)> {
         let (pressure, contact) = (kpa(&f.pressure), kpa(&f.contact));
         let film: Vec<f64> = f.film.iter().map(|h| h * 1e6).collect();
         let mph = p.speed / skid_solver::units::MPH;
+        let when = match snapshot_step {
+            Some(k) if p.steps > 0 && k < p.steps => format!("at time step {k} of {}", p.steps),
+            _ => "at the end of the run".to_owned(),
+        };
         let svg = heat_maps(
-            &format!(
-                "Film at the end of the run, {:.1} m/s ({mph:.0} mph)",
-                p.speed
-            ),
+            &format!("Film {when}, {:.1} m/s ({mph:.0} mph)", p.speed),
             &xs,
             &ys,
             "x (mm, + = towards the outlet)",

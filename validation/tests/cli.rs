@@ -55,6 +55,11 @@ fn bad_inputs_exit_2_and_write_nothing() {
         ("spacing: 0.5 mm", "spacing: 0 mm", "pavement.spacing"),
         (
             "analyses: [texture, hydroplaning]",
+            "analyses: [texture, hydroplaning]\nnumerics: { wet: { steps: 10, snapshot_step: 11 } }",
+            "numerics.wet.snapshot_step",
+        ),
+        (
+            "analyses: [texture, hydroplaning]",
             "analyses: [texture, hydroplaning]\nnumerics: { wet: { max_iterations: 0 } }",
             "numerics.wet.max_iterations",
         ),
@@ -1173,4 +1178,62 @@ fn failed_wet_point_reports_its_history() {
             "non-finite cell {c}"
         );
     }
+}
+
+/// `numerics.wet.snapshot_step` picks the time of the film output (issue #5: "pressure-field
+/// CSV/SVG for a chosen time"): at step 0 the field is the steady start's, not the last
+/// step's — the pressures differ (the pavement has moved under the tire), the time
+/// average `mean_pressure_kpa` is the same column either way, `summary.json` says which
+/// step (`field_step`) and the plot's title says so too. wet-water-depth's 1 mm point at
+/// `ci` (16², 24 steps).
+#[test]
+fn wet_field_at_a_chosen_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/wet-water-depth.yaml"),
+    )
+    .unwrap();
+    let sweep = scene.find("sweep:").expect("wet-water-depth sweeps");
+    let one = format!("{}\n", &scene[..sweep]);
+    let at0 = one.replace(
+        "numerics:\n  wet: {",
+        "numerics:\n  wet: { snapshot_step: 0,",
+    );
+    assert_ne!(at0, one, "the scene's numerics line changed");
+    std::fs::write(dir.path().join("last.yaml"), &one).unwrap();
+    std::fs::write(dir.path().join("first.yaml"), &at0).unwrap();
+    let mut fields = Vec::new();
+    for (file, out) in [("last.yaml", "o1"), ("first.yaml", "o0")] {
+        let o = run_in(
+            dir.path(),
+            &["run", file, "--level", "ci", "--out", out, "--quiet"],
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let base = dir.path().join(out).join("wet-water-depth");
+        let s = summary(&dir.path().join(out), "wet-water-depth");
+        let svg = std::fs::read_to_string(base.join("wet_field_speed_01.svg")).unwrap();
+        let csv = std::fs::read_to_string(base.join("wet_field.csv")).unwrap();
+        fields.push((s["analyses"]["wet"]["field_step"].clone(), svg, csv));
+    }
+    let column = |csv: &str, name: &str| -> Vec<String> {
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let c = header.iter().position(|h| *h == name).unwrap();
+        lines
+            .map(|l| l.split(',').nth(c).unwrap().to_owned())
+            .collect()
+    };
+    let (last, first) = (&fields[0], &fields[1]);
+    assert_eq!(last.0, serde_json::json!(24));
+    assert_eq!(first.0, serde_json::json!(0));
+    assert!(last.1.contains("at the end of the run"));
+    assert!(first.1.contains("at time step 0 of 24"));
+    assert_ne!(
+        column(&last.2, "pressure_kpa"),
+        column(&first.2, "pressure_kpa")
+    );
+    assert_eq!(
+        column(&last.2, "mean_pressure_kpa"),
+        column(&first.2, "mean_pressure_kpa")
+    );
 }

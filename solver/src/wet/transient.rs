@@ -47,6 +47,9 @@ pub struct TransientSettings {
     pub newton: NewtonSettings,
     /// Levels of time-step halving allowed when a step does not converge otherwise.
     pub max_halvings: usize,
+    /// Keep the film of this step as [`TransientRun::snapshot`] (0 = the steady start;
+    /// `None` = only the final state is kept).
+    pub snapshot_step: Option<usize>,
 }
 
 /// Time-averaged forces with their batch-means standard errors (N; film in m).
@@ -70,6 +73,9 @@ pub struct TransientRun {
     pub final_state: FilmState,
     /// The pavement under the nodes at the last step.
     pub final_roughness: Vec<f64>,
+    /// The film of [`TransientSettings::snapshot_step`] and the pavement under it (`None`
+    /// when no step was asked for).
+    pub snapshot: Option<Snapshot>,
     /// Film pressure P at the nodes averaged over the same steps as the forces (the
     /// dissertation's "average pressure distribution", Fig. 3.12).
     pub mean_pressure: Vec<f64>,
@@ -83,6 +89,16 @@ pub struct TransientRun {
     /// it also needs each step's old flux to be the water its predecessor left (a step
     /// whose old flux came from another state makes water from nowhere).
     pub run_mass_error: f64,
+}
+
+/// The film at one step of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// The step (0 = the steady start).
+    pub step: usize,
+    pub state: FilmState,
+    /// The pavement under the nodes at that step.
+    pub roughness: Vec<f64>,
 }
 
 /// Time-integrated water of a run (dimensionless flux × T): what entered at the inlet and
@@ -347,6 +363,13 @@ pub fn transient(
             ),
         });
     }
+    if let Some(k) = settings.snapshot_step.filter(|&k| k > settings.steps) {
+        return Err(WetError::InvalidInput {
+            parameter: "snapshot_step",
+            value: k as f64,
+            allowed: format!("a step from 0 to {}", settings.steps),
+        });
+    }
     if settings.steps <= settings.average_from {
         return Err(WetError::InvalidInput {
             parameter: "steps",
@@ -367,6 +390,14 @@ pub fn transient(
     let mut iterations = vec![rep.iterations];
     let mut substepped = 0;
     let dt = 0.5 * t.grid.dx();
+    let keep = |n: usize, state: &FilmState, r: &[f64]| {
+        (settings.snapshot_step == Some(n)).then(|| Snapshot {
+            step: n,
+            state: state.clone(),
+            roughness: r.to_vec(),
+        })
+    };
+    let mut snapshot = keep(0, &state, &r0);
     let mut r_old = r0;
     let mut pressure_sum = vec![0.0; t.len()];
     for n in 1..=settings.steps {
@@ -393,6 +424,7 @@ pub fn transient(
         }
         history.push(tire_forces(t, &state, &r_new));
         iterations.push(stepped.iterations);
+        snapshot = snapshot.or_else(|| keep(n, &state, &r_new));
         r_old = r_new;
     }
     let run_mass_error = water.relative_error(held_start, stored_water(t, &r_old, &state));
@@ -403,6 +435,7 @@ pub fn transient(
         substepped,
         final_state: state,
         final_roughness: r_old,
+        snapshot,
         mean_pressure: {
             let m = (settings.steps - settings.average_from) as f64;
             pressure_sum.iter().map(|p| p / m).collect()
@@ -573,6 +606,7 @@ mod tests {
                     max_iterations: 60,
                 },
                 max_halvings: 1,
+                snapshot_step: None,
             },
         )
         .unwrap();
@@ -594,6 +628,50 @@ mod tests {
         );
     }
 
+    /// The snapshot is the film of the asked step: its forces are the run's recorded
+    /// forces at that step, exactly (the same state through the same function), for the
+    /// steady start, a middle step and the last step (which is the final state itself);
+    /// and a step beyond the run is refused as input.
+    #[test]
+    fn snapshot_is_the_film_of_its_step() {
+        let steps = 12;
+        let (t, strip) = film_over_parametric_pavement(10, steps);
+        let settings = |k: Option<usize>| TransientSettings {
+            steps,
+            average_from: 10,
+            steady: SteadySettings::default(),
+            newton: NewtonSettings {
+                tolerance: 1e-6,
+                max_iterations: 60,
+            },
+            max_halvings: 1,
+            snapshot_step: k,
+        };
+        let plain = transient(&t, &strip, &settings(None)).unwrap();
+        assert!(plain.snapshot.is_none());
+        for k in [0, 5, steps] {
+            let run = transient(&t, &strip, &settings(Some(k))).unwrap();
+            let snap = run.snapshot.as_ref().expect("asked for");
+            assert_eq!(snap.step, k);
+            assert_eq!(
+                tire_forces(&t, &snap.state, &snap.roughness),
+                run.history[k]
+            );
+            // asking for a snapshot does not change the run
+            assert_eq!(run.history, plain.history);
+            if k == steps {
+                assert_eq!(snap.state, run.final_state);
+            }
+        }
+        assert!(matches!(
+            transient(&t, &strip, &settings(Some(steps + 1))),
+            Err(WetError::InvalidInput {
+                parameter: "snapshot_step",
+                ..
+            })
+        ));
+    }
+
     /// The run-level water account catches what every step's own balance cannot: a step
     /// whose old flux is not the water its predecessor left (session 4's bug: half steps
     /// started from the state lifted over the new pavement). Two steps over the §3.6
@@ -613,6 +691,7 @@ mod tests {
                 max_iterations: 60,
             },
             max_halvings: 1,
+            snapshot_step: None,
         };
         let r: Vec<Vec<f64>> = (0..=steps).map(|n| strip.at(&t, steps, n)).collect();
         let mut patterns = Patterns::default();

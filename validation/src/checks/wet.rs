@@ -523,6 +523,7 @@ fn water_check_run() -> Result<&'static skid_solver::wet::transient::TransientRu
                 max_iterations: 60,
             },
             max_halvings: 1,
+            snapshot_step: None,
         };
         transient(&t, &strip, &settings).map_err(|e| e.to_string())
     })
