@@ -139,6 +139,14 @@ fn good_scene_writes_every_file() {
     );
 }
 
+/// The text of a canonical scene (`spec/scenes/NAME.yaml`), for tests that run a variant.
+fn canonical_scene(name: &str) -> String {
+    std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../spec/scenes/{name}.yaml")),
+    )
+    .unwrap()
+}
+
 fn summary(dir: &Path, scene: &str) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join(scene).join("summary.json")).unwrap())
         .unwrap()
@@ -1112,10 +1120,7 @@ fn a_directory_does_not_shadow_a_canonical_scene() {
 #[test]
 fn failed_wet_point_reports_its_history() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/wet-roughness.yaml"),
-    )
-    .unwrap();
+    let scene = canonical_scene("wet-roughness");
     let one = scene
         .replace(
             "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
@@ -1189,10 +1194,7 @@ fn failed_wet_point_reports_its_history() {
 #[test]
 fn wet_field_at_a_chosen_step() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../spec/scenes/wet-water-depth.yaml"),
-    )
-    .unwrap();
+    let scene = canonical_scene("wet-water-depth");
     let sweep = scene.find("sweep:").expect("wet-water-depth sweeps");
     let one = format!("{}\n", &scene[..sweep]);
     let at0 = one.replace(

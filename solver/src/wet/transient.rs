@@ -573,6 +573,26 @@ impl Strip {
 mod tests {
     use super::*;
 
+    /// The tests' transient settings: `steps` steps averaged from `average_from`, steps held
+    /// to 1e-6, one halving level, the film of `snapshot_step` kept.
+    fn test_settings(
+        steps: usize,
+        average_from: usize,
+        snapshot_step: Option<usize>,
+    ) -> TransientSettings {
+        TransientSettings {
+            steps,
+            average_from,
+            steady: SteadySettings::default(),
+            newton: NewtonSettings {
+                tolerance: 1e-6,
+                max_iterations: 60,
+            },
+            max_halvings: 1,
+            snapshot_step,
+        }
+    }
+
     /// A 30 mph tire film with 1 mm of water on `cells` cells over the §3.6 pavement strip
     /// for `steps` steps.
     fn film_over_parametric_pavement(cells: usize, steps: usize) -> (TireFilm, Strip) {
@@ -594,22 +614,7 @@ mod tests {
     fn mean_pressure_carries_the_mean_lift() {
         let steps = 14;
         let (t, strip) = film_over_parametric_pavement(10, steps);
-        let run = transient(
-            &t,
-            &strip,
-            &TransientSettings {
-                steps,
-                average_from: 10,
-                steady: SteadySettings::default(),
-                newton: NewtonSettings {
-                    tolerance: 1e-6,
-                    max_iterations: 60,
-                },
-                max_halvings: 1,
-                snapshot_step: None,
-            },
-        )
-        .unwrap();
+        let run = transient(&t, &strip, &test_settings(steps, 10, None)).unwrap();
         // the same run closes its whole-run water account (steps telescope; 1e-9: the
         // per-step Newton tolerance 1e-6 on rows scaled by ΔX/Q leaves ≈ 1e-10 of the
         // supply per step)
@@ -636,17 +641,7 @@ mod tests {
     fn snapshot_is_the_film_of_its_step() {
         let steps = 12;
         let (t, strip) = film_over_parametric_pavement(10, steps);
-        let settings = |k: Option<usize>| TransientSettings {
-            steps,
-            average_from: 10,
-            steady: SteadySettings::default(),
-            newton: NewtonSettings {
-                tolerance: 1e-6,
-                max_iterations: 60,
-            },
-            max_halvings: 1,
-            snapshot_step: k,
-        };
+        let settings = |k: Option<usize>| test_settings(steps, 10, k);
         let plain = transient(&t, &strip, &settings(None)).unwrap();
         assert!(plain.snapshot.is_none());
         for k in [0, 5, steps] {
@@ -682,17 +677,7 @@ mod tests {
     fn run_water_account_detects_a_broken_chain() {
         let steps = 2;
         let (t, strip) = film_over_parametric_pavement(10, steps);
-        let settings = TransientSettings {
-            steps,
-            average_from: 1,
-            steady: SteadySettings::default(),
-            newton: NewtonSettings {
-                tolerance: 1e-6,
-                max_iterations: 60,
-            },
-            max_halvings: 1,
-            snapshot_step: None,
-        };
+        let settings = test_settings(steps, 1, None);
         let r: Vec<Vec<f64>> = (0..=steps).map(|n| strip.at(&t, steps, n)).collect();
         let mut patterns = Patterns::default();
         let (s0, _) = steady(&t, &r[0], &settings.steady, &mut patterns).unwrap();
