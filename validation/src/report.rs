@@ -377,11 +377,7 @@ pub fn point_output(sc: &skid_spec::Scene, k: usize, swept: bool, r: &PointResul
                 f.extend(crate::fe_sliding::files(s, &prefix));
             }
             if let Some(w) = &r.wet {
-                f.extend(crate::wet_tire::files(
-                    w,
-                    &prefix,
-                    sc.numerics.wet.snapshot_step,
-                ));
+                f.extend(crate::wet_tire::files(w, &prefix));
             }
             f
         },
@@ -472,10 +468,7 @@ fn point_analyses(set_point: &skid_spec::Scene, r: &PointResult) -> Map<String, 
                     "converged": w.iter().map(|p| p.error.is_none()).collect::<Vec<_>>(),
                     "errors": w.iter().map(|p| p.error.as_ref().map(|e| e.to_string())).collect::<Vec<_>>(),
                     "failures": w.iter().map(|p| p.error.as_ref().map(wet_failure)).collect::<Vec<_>>(),
-                    "field_step": match set_point.numerics.wet.snapshot_step {
-                        Some(k) if set_point.numerics.wet.steps > 0 && set_point.numerics.wet.roughness => k,
-                        _ => if set_point.numerics.wet.roughness { set_point.numerics.wet.steps } else { 0 },
-                    },
+                    "field_step": w.iter().map(|p| p.field.as_ref().map(|f| f.step)).collect::<Vec<_>>(),
                 })
             }),
             Analysis::Wet => r.film.as_ref().map(|f| {
@@ -645,36 +638,43 @@ fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
     }
 }
 
+/// A failed fallback as the solver returns it, for the tests of what reports it: a steady
+/// start's `NotConverged` (residual and last history entry NaN) and a four-step march whose
+/// last solve was singular.
+#[cfg(test)]
+pub(crate) fn failed_fallback() -> skid_solver::wet::WetError {
+    use skid_solver::wet::WetError;
+    WetError::FallbackFailed {
+        continuation: Box::new(WetError::NotConverged {
+            stage: "steady",
+            step: 0,
+            lambda: 2e-5,
+            iterations: 1,
+            residual: f64::NAN,
+            history: vec![3.0, f64::NAN],
+        }),
+        march: Box::new(WetError::MarchFailed {
+            steps: 4,
+            dt: 0.25,
+            steady_residual: 0.5,
+            history: vec![2.0, 0.5],
+            iterations: 7,
+            last: Box::new(WetError::Singular {
+                reason: "no pivot".into(),
+            }),
+        }),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use skid_solver::wet::WetError;
 
     /// A failed fallback's two failures nest in `summary.json` as the error nests, every
     /// field kept, and a non-finite history entry becomes `null` (JSON has no NaN).
     #[test]
     fn wet_failure_nests_a_failed_fallback() {
-        let e = WetError::FallbackFailed {
-            continuation: Box::new(WetError::NotConverged {
-                stage: "steady",
-                step: 0,
-                lambda: 2e-5,
-                iterations: 1,
-                residual: f64::NAN,
-                history: vec![3.0, f64::NAN],
-            }),
-            march: Box::new(WetError::MarchFailed {
-                steps: 4,
-                dt: 0.25,
-                steady_residual: 0.5,
-                history: vec![2.0, 0.5],
-                iterations: 7,
-                last: Box::new(WetError::Singular {
-                    reason: "no pivot".into(),
-                }),
-            }),
-        };
-        let v = wet_failure(&e);
+        let v = wet_failure(&failed_fallback());
         assert_eq!(v["kind"], json!("fallback_failed"));
         assert_eq!(v["continuation"]["kind"], json!("not_converged"));
         assert_eq!(v["continuation"]["history"], json!([3.0, null]));

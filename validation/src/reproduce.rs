@@ -1298,19 +1298,8 @@ mod tests {
             "transient step 7"
         );
         assert_eq!(failed_where(&not_converged("steady", 0)), "steady start");
-        let both = WetError::FallbackFailed {
-            continuation: Box::new(not_converged("steady", 0)),
-            march: Box::new(WetError::MarchFailed {
-                steps: 200,
-                dt: 0.1,
-                steady_residual: 0.05,
-                history: vec![1.0, 0.05],
-                iterations: 900,
-                last: Box::new(not_converged("pseudo-transient", 200)),
-            }),
-        };
         assert_eq!(
-            failed_where(&both),
+            failed_where(&crate::report::failed_fallback()),
             "steady start, its pseudo-transient fallback too"
         );
     }

@@ -43,6 +43,8 @@ pub struct WetPoint {
 /// Nodal film at one instant (SI units).
 #[derive(Debug, Clone)]
 pub struct Field {
+    /// The transient step the film is from (0 = the steady start; a steady run's is 0).
+    pub step: usize,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub pressure: Vec<f64>,
@@ -70,11 +72,12 @@ impl Field {
     }
 }
 
-fn field(t: &TireFilm, s: &FilmState, r: &[f64], mean_pressure: &[f64]) -> Field {
+fn field(t: &TireFilm, step: usize, s: &FilmState, r: &[f64], mean_pressure: &[f64]) -> Field {
     let (nxn, _) = t.grid.shape();
     let h = s.gap(t, r);
     let (a, gap, ph) = (t.scales.a, t.scales.gap(), t.scales.p_h);
     Field {
+        step,
         x: (0..t.len()).map(|k| t.grid.x(k % nxn) * a).collect(),
         y: (0..t.len()).map(|k| t.grid.y(k / nxn) * a).collect(),
         pressure: s.pressure.iter().map(|p| p * ph).collect(),
@@ -186,11 +189,16 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                         Some(se.viscous_drag.hypot(se.pressure_drag)),
                         run.iterations.iter().sum(),
                         match &run.snapshot {
-                            Some(snap) => {
-                                field(&t, &snap.state, &snap.roughness, &run.mean_pressure)
-                            }
+                            Some(snap) => field(
+                                &t,
+                                snap.step,
+                                &snap.state,
+                                &snap.roughness,
+                                &run.mean_pressure,
+                            ),
                             None => field(
                                 &t,
+                                w.steps,
                                 &run.final_state,
                                 &run.final_roughness,
                                 &run.mean_pressure,
@@ -206,7 +214,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                         tire_forces(&t, &s, &r),
                         None,
                         rep.iterations,
-                        field(&t, &s, &r, &s.pressure),
+                        field(&t, 0, &s, &r, &s.pressure),
                         mass_balance(&System::steady(&t, &r), &s).relative_error(),
                     )
                 })
@@ -401,11 +409,7 @@ pub fn tables(
 /// (`{prefix}wet_field_speed_NN.svg`, NN from 01 in speed order; issue #5's pressure-field
 /// plot): film pressure, solid-contact pressure and film thickness (log colour, the gap
 /// spans h_min to the inlet's millimetres). Speeds without a converged field have no file.
-pub fn files(
-    points: &[WetPoint],
-    prefix: &str,
-    snapshot_step: Option<usize>,
-) -> Vec<(String, String)> {
+pub fn files(points: &[WetPoint], prefix: &str) -> Vec<(String, String)> {
     use crate::plot::{heat_maps, Field as Panel};
     let mut out = Vec::new();
     for (k, p) in points.iter().enumerate() {
@@ -415,9 +419,10 @@ pub fn files(
         let (pressure, contact) = (kpa(&f.pressure), kpa(&f.contact));
         let film: Vec<f64> = f.film.iter().map(|h| h * 1e6).collect();
         let mph = p.speed / skid_solver::units::MPH;
-        let when = match snapshot_step {
-            Some(k) if p.steps > 0 && k < p.steps => format!("at time step {k} of {}", p.steps),
-            _ => "at the end of the run".to_owned(),
+        let when = if f.step < p.steps {
+            format!("at time step {} of {}", f.step, p.steps)
+        } else {
+            "at the end of the run".to_owned()
         };
         let svg = heat_maps(
             &format!("Film {when}, {:.1} m/s ({mph:.0} mph)", p.speed),

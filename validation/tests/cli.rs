@@ -1226,8 +1226,8 @@ fn wet_field_at_a_chosen_step() {
             .collect()
     };
     let (last, first) = (&fields[0], &fields[1]);
-    assert_eq!(last.0, serde_json::json!(24));
-    assert_eq!(first.0, serde_json::json!(0));
+    assert_eq!(last.0, serde_json::json!([24]));
+    assert_eq!(first.0, serde_json::json!([0]));
     assert!(last.1.contains("at the end of the run"));
     assert!(first.1.contains("at time step 0 of 24"));
     assert_ne!(
