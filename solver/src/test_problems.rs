@@ -207,6 +207,7 @@ pub fn tire_film_patch(
         cells_y: cells,
         scheme: crate::wet::FluxScheme::Upwind,
         turbulence: None,
+        face_conductance: crate::wet::FaceConductance::Arithmetic,
     }
 }
 

@@ -121,6 +121,8 @@ pub struct WetNumerics {
     /// Tire: `point` (bilinear at the node) or `cell_average` (mean over the node's control
     /// volume) sampling of the pavement.
     pub pavement_sampling: &'static str,
+    /// `arithmetic` or `linear_gap` (`skid_solver::wet::FaceConductance`).
+    pub face_conductance: &'static str,
     /// Tire: film threshold h_min (m).
     pub min_film: f64,
     /// Tire: patch centre to domain inlet (m); `None` = half the patch length.
@@ -291,6 +293,14 @@ fn resolve_wet_numerics(
         )? {
             "cell_average" => "cell_average",
             _ => "point",
+        },
+        face_conductance: match choice(
+            w.face_conductance.as_deref(),
+            "numerics.wet.face_conductance",
+            "arithmetic",
+        )? {
+            "linear_gap" => "linear_gap",
+            _ => "arithmetic",
         },
         min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
         inlet_length: q(&w.inlet_length, "inlet_length")?,

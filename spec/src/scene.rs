@@ -146,6 +146,7 @@ pub struct RawWetNumerics {
     pub steps: Option<PerLevel>,
     pub roughness: Option<bool>,
     pub pavement_sampling: Option<String>,
+    pub face_conductance: Option<String>,
     pub min_film: Option<RawQuantity>,
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,

@@ -589,3 +589,30 @@ fn a_section_that_is_not_a_mapping_is_named_as_such() {
         assert!(!e.contains("Raw"), "{e}");
     }
 }
+
+/// The face conductance is a choice: it resolves (default `arithmetic`), round-trips, and an
+/// unknown value is named with the allowed ones.
+#[test]
+fn face_conductance_is_a_checked_choice() {
+    let wet = |extra: &str| {
+        with(
+            "analyses: [texture, hydroplaning]",
+            &format!("analyses: [wet]\nnumerics: {{ wet: {{ {extra} }} }}"),
+        )
+    };
+    let default = load_str(&wet("grid: 12"), None).unwrap();
+    assert_eq!(default.base.numerics.wet.face_conductance, "arithmetic");
+    let a = load_str(&wet("grid: 12, face_conductance: linear_gap"), None).unwrap();
+    assert_eq!(a.base.numerics.wet.face_conductance, "linear_gap");
+    let b = load_str(&skid_spec::emit::resolved_yaml(&a, "t"), None).unwrap();
+    assert_eq!(a, b);
+    expect(
+        &wet("grid: 12, face_conductance: harmonic"),
+        &[
+            "numerics.wet.face_conductance",
+            "harmonic",
+            "arithmetic",
+            "linear_gap",
+        ],
+    );
+}

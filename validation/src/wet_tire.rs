@@ -11,7 +11,9 @@ use skid_solver::wet::coupled::{mass_balance, FilmState, NewtonSettings, System}
 use skid_solver::wet::forces::{tire_forces, TireForces};
 use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
 use skid_solver::wet::transient::{transient, PavementSampling, Strip, TransientSettings};
-use skid_solver::wet::{FluxScheme, SpringBed, TireFilm, TireFilmParams, WetError};
+use skid_solver::wet::{
+    FaceConductance, FluxScheme, SpringBed, TireFilm, TireFilmParams, WetError,
+};
 use skid_spec::Scene;
 
 use crate::table::{Cell, Table};
@@ -119,6 +121,11 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
             FluxScheme::Upwind
         },
         turbulence: water.turbulence,
+        face_conductance: if w.face_conductance == "linear_gap" {
+            FaceConductance::LinearGap
+        } else {
+            FaceConductance::Arithmetic
+        },
     }
 }
 

@@ -412,7 +412,7 @@ pub fn mass_balance(sys: &System, s: &FilmState) -> MassBalance {
         b.couette_outflow += face(nxn - 2, j) * dy;
         for i in 1..nxn - 1 {
             let k = id(i, j);
-            let eps = |kk: usize, along: bool| t.conductance(h[kk], sys.lambda, along).0;
+            let cond = |kk: usize, along: bool| t.conductance(h[kk], sys.lambda, along);
             let faces = [
                 (i + 1, j, dy / dx, true),
                 (i - 1, j, dy / dx, true),
@@ -422,7 +422,11 @@ pub fn mass_balance(sys: &System, s: &FilmState) -> MassBalance {
             for (ii, jj, w, along) in faces {
                 if !t.interior(ii, jj) {
                     let nb = id(ii, jj);
-                    let e = 0.5 * (eps(k, along) + eps(nb, along));
+                    let e = t
+                        .params
+                        .face_conductance
+                        .face(h[k], cond(k, along), h[nb], cond(nb, along))
+                        .0;
                     b.pressure_outflow += e * (s.pressure[k] - s.pressure[nb]) * w;
                 }
             }
@@ -504,14 +508,16 @@ fn assemble(sys: &System, s: &FilmState, jacobian: bool) -> Linearised {
                 ];
                 for (slot, &(nb, d2, along)) in nbs.iter().enumerate() {
                     let dir = usize::from(!along);
-                    let ((eps_k, deps_k), (eps_nb, deps_nb)) = (cond[k][dir], cond[nb][dir]);
-                    let e = 0.5 * (eps_k + eps_nb);
+                    let (e, de_k, de_nb) =
+                        t.params
+                            .face_conductance
+                            .face(h[k], cond[k][dir], h[nb], cond[nb][dir]);
                     let dpres = s.pressure[nb] - s.pressure[k];
                     m += e * dpres / d2;
                     mag += e * (s.pressure[nb].abs() + s.pressure[k].abs()) / d2;
                     dp_diag -= e / d2;
-                    dh[0].1 += 0.5 * deps_k * dpres / d2;
-                    dh[slot + 1] = (nb, 0.5 * deps_nb * dpres / d2);
+                    dh[0].1 += de_k * dpres / d2;
+                    dh[slot + 1] = (nb, de_nb * dpres / d2);
                     push(rp, FIELDS * nb, mass_scale * e / d2, &mut vals);
                 }
                 push(rp, rp, mass_scale * dp_diag, &mut vals);
@@ -906,7 +912,7 @@ pub fn solve(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wet::tire::TireFilm;
+    use crate::wet::tire::{FaceConductance, TireFilm};
 
     /// Deterministic uniform numbers in [0, 1) (a 64-bit LCG; the tests need no quality).
     struct Lcg(u64);
@@ -972,6 +978,13 @@ mod tests {
     /// largest gap of `s` at Re = 1500, above where Hirs' k_x overtakes 12 (Re ≈ 980): the
     /// nodes then sit on both branches (laminar where Hirs' value is below 12, turbulent
     /// above) — asserted, so that the tests see both.
+    /// The same film with another face conductance.
+    fn with_face(t: &TireFilm, face: FaceConductance) -> TireFilm {
+        let mut p = t.params.clone();
+        p.face_conductance = face;
+        TireFilm::new(&p).unwrap()
+    }
+
     fn turbulent(t: &TireFilm, rough: &[f64], s: &FilmState) -> TireFilm {
         let gaps = floored_gap(t, rough, s);
         let (lo, hi) = gaps
@@ -1049,29 +1062,32 @@ mod tests {
             } else {
                 t
             };
-            let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 0.9).collect();
-            let sys = test_system(&t, &rough, transient.then_some(&old[..]));
-            let lin = assemble(&sys, &s, false);
-            let cell = t.grid.dx() * t.grid.dy() / mass_scale(&t);
-            let nxn = t.grid.shape().0;
-            let summed: f64 = (0..n)
-                .filter(|&k| t.interior(k % nxn, k / nxn))
-                .map(|k| lin.residual[FIELDS * k])
-                .sum::<f64>()
-                * cell;
-            let b = mass_balance(&sys, &s);
-            let imbalance = b.inflow - b.couette_outflow - b.pressure_outflow - b.storage;
-            let size = b.inflow.abs()
-                + b.couette_outflow.abs()
-                + b.pressure_outflow.abs()
-                + b.storage.abs();
-            assert!(
+            for face in [FaceConductance::Arithmetic, FaceConductance::LinearGap] {
+                let t = with_face(&t, face);
+                let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 0.9).collect();
+                let sys = test_system(&t, &rough, transient.then_some(&old[..]));
+                let lin = assemble(&sys, &s, false);
+                let cell = t.grid.dx() * t.grid.dy() / mass_scale(&t);
+                let nxn = t.grid.shape().0;
+                let summed: f64 = (0..n)
+                    .filter(|&k| t.interior(k % nxn, k / nxn))
+                    .map(|k| lin.residual[FIELDS * k])
+                    .sum::<f64>()
+                    * cell;
+                let b = mass_balance(&sys, &s);
+                let imbalance = b.inflow - b.couette_outflow - b.pressure_outflow - b.storage;
+                let size = b.inflow.abs()
+                    + b.couette_outflow.abs()
+                    + b.pressure_outflow.abs()
+                    + b.storage.abs();
+                assert!(
                 (summed - imbalance).abs() <= 1e-12 * size,
-                "{scheme:?} transient {transient}: residual sum {summed:e} vs balance {imbalance:e} (terms {size:e})"
+                "{scheme:?} {face:?} transient {transient}: residual sum {summed:e} vs balance {imbalance:e} (terms {size:e})"
             );
-            // the state is not a solution: the balance is far from closed, so the identity
-            // is not met trivially
-            assert!(b.relative_error() > 1e-3, "{scheme:?}: {b:?}");
+                // the state is not a solution: the balance is far from closed, so the identity
+                // is not met trivially
+                assert!(b.relative_error() > 1e-3, "{scheme:?}: {b:?}");
+            }
         }
     }
 
@@ -1146,51 +1162,54 @@ mod tests {
             } else {
                 t
             };
-            let n = t.len();
-            let mut rnd = || rng.next();
-            let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.1).collect();
-            let sys = test_system(&t, &rough, transient.then_some(&old[..]));
-            let lin = assemble(&sys, &s, true);
-            let v: Vec<f64> = (0..FIELDS * n).map(|_| rnd() - 0.5).collect();
-            let dh0 = rnd() - 0.5;
-            // scale each field's direction to its magnitude
-            let scale = [1.0, 1e-3, t.min_film, 1.0];
-            let v: Vec<f64> = v
-                .iter()
-                .enumerate()
-                .map(|(i, x)| x * scale[i % FIELDS])
-                .collect();
-            let dh0 = dh0 * t.min_film;
-            let analytic = jv(&lin, &v, dh0);
-            let e = 1e-6;
-            let plus = assemble(&sys, &apply(&s, &v, dh0, e), false);
-            let minus = assemble(&sys, &apply(&s, &v, dh0, -e), false);
-            let mut worst: f64 = 0.0;
-            for (i, an) in analytic.iter().enumerate() {
-                let fd = (plus.residual[i] - minus.residual[i]) / (2.0 * e);
-                let d = (fd - an).abs() / (1.0 + fd.abs().max(an.abs()));
-                if d > worst {
-                    worst = d;
-                    if d > 1e-5 {
-                        eprintln!(
-                            "row {i} field {} node {}: fd {fd:e} analytic {:e}",
-                            i % FIELDS,
-                            i / FIELDS,
-                            an
-                        );
+            for face in [FaceConductance::Arithmetic, FaceConductance::LinearGap] {
+                let t = with_face(&t, face);
+                let n = t.len();
+                let mut rnd = || rng.next();
+                let old: Vec<f64> = s.flux(&t, &rough).iter().map(|q| q * 1.1).collect();
+                let sys = test_system(&t, &rough, transient.then_some(&old[..]));
+                let lin = assemble(&sys, &s, true);
+                let v: Vec<f64> = (0..FIELDS * n).map(|_| rnd() - 0.5).collect();
+                let dh0 = rnd() - 0.5;
+                // scale each field's direction to its magnitude
+                let scale = [1.0, 1e-3, t.min_film, 1.0];
+                let v: Vec<f64> = v
+                    .iter()
+                    .enumerate()
+                    .map(|(i, x)| x * scale[i % FIELDS])
+                    .collect();
+                let dh0 = dh0 * t.min_film;
+                let analytic = jv(&lin, &v, dh0);
+                let e = 1e-6;
+                let plus = assemble(&sys, &apply(&s, &v, dh0, e), false);
+                let minus = assemble(&sys, &apply(&s, &v, dh0, -e), false);
+                let mut worst: f64 = 0.0;
+                for (i, an) in analytic.iter().enumerate() {
+                    let fd = (plus.residual[i] - minus.residual[i]) / (2.0 * e);
+                    let d = (fd - an).abs() / (1.0 + fd.abs().max(an.abs()));
+                    if d > worst {
+                        worst = d;
+                        if d > 1e-5 {
+                            eprintln!(
+                                "row {i} field {} node {}: fd {fd:e} analytic {:e}",
+                                i % FIELDS,
+                                i / FIELDS,
+                                an
+                            );
+                        }
                     }
                 }
-            }
-            let load_fd = (plus.load_residual - minus.load_residual) / (2.0 * e);
-            let load_an: f64 = lin.load_row.iter().zip(&v).map(|(a, b)| a * b).sum();
-            assert!(
-                (load_fd - load_an).abs() < 1e-8,
-                "load row: {load_fd} vs {load_an}"
-            );
-            assert!(
+                let load_fd = (plus.load_residual - minus.load_residual) / (2.0 * e);
+                let load_an: f64 = lin.load_row.iter().zip(&v).map(|(a, b)| a * b).sum();
+                assert!(
+                    (load_fd - load_an).abs() < 1e-8,
+                    "load row: {load_fd} vs {load_an}"
+                );
+                assert!(
                 worst < 1e-5,
-                "{scheme:?} transient {transient} turbulent {turbulent_film}: worst {worst}"
+                "{scheme:?} {face:?} transient {transient} turbulent {turbulent_film}: worst {worst}"
             );
+            }
         }
     }
 }

@@ -25,4 +25,4 @@ pub use pads::{inclined_pad, squeeze_strip, InclinedPad, PadResult, SqueezeStrip
 pub use reynolds::{Grid, Problem, Wedge};
 pub use scales::Scales;
 pub use spring_bed::SpringBed;
-pub use tire::{FluxScheme, TireFilm, TireFilmParams};
+pub use tire::{FaceConductance, FluxScheme, TireFilm, TireFilmParams};

@@ -32,6 +32,52 @@ pub enum FluxScheme {
     Upwind2,
 }
 
+/// How the Poiseuille conductance ε of the film is taken on the face between two nodes
+/// (eq. 3.10 says "face-averaged ε" and does not say which average).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FaceConductance {
+    /// $\bar\varepsilon_f = \tfrac12(\varepsilon_1 + \varepsilon_2)$, the arithmetic mean of the
+    /// nodes' conductances (the usual EHL choice, Venner & Lubrecht 2000): second-order for a
+    /// gap that is smooth on the grid, but where a node at the film threshold h_min borders a
+    /// valley of gap h ≫ h_min the face takes half the valley's h³ — (h/h_min)³/2 times what
+    /// the narrow gap lets through.
+    #[default]
+    Arithmetic,
+    /// $\bar\varepsilon_f = \dfrac{2H_1^2H_2^2}{H_1 + H_2}\,\tfrac12(g_1 + g_2)/\lambda$ with
+    /// $g = \varepsilon\lambda/H^3$ (1 for a laminar film): the conductance of a face whose gap
+    /// varies linearly from node to node, $\Delta / \int_0^\Delta dx/h^3$, exact for that gap
+    /// (the flux of a 1-D Poiseuille channel is constant, so Δp = 12ηq∫dx/h³); the same as the
+    /// arithmetic mean to second order where the gap is smooth, and limited by the narrow
+    /// gap where it is not (≈ 2H_1²H_2 for H_2 ≫ H_1). A turbulent film's factor 12/k
+    /// (Hirs) is averaged arithmetically on top.
+    LinearGap,
+}
+
+impl FaceConductance {
+    /// The face conductance and its derivatives with respect to the two nodes' gaps, from
+    /// each node's gap and its (ε, dε/dH) ([`TireFilm::conductance`]).
+    #[allow(non_snake_case)]
+    pub fn face(self, h1: f64, c1: (f64, f64), h2: f64, c2: (f64, f64)) -> (f64, f64, f64) {
+        match self {
+            FaceConductance::Arithmetic => (0.5 * (c1.0 + c2.0), 0.5 * c1.1, 0.5 * c2.1),
+            FaceConductance::LinearGap => {
+                // G = ε/H³ (= g/λ) and dG/dH at each node
+                let G = |h: f64, c: (f64, f64)| {
+                    let h3 = h * h * h;
+                    (c.0 / h3, (c.1 - 3.0 * c.0 / h) / h3)
+                };
+                let ((G1, dG1), (G2, dG2)) = (G(h1, c1), G(h2, c2));
+                let s = h1 + h2;
+                let L = 2.0 * h1 * h1 * h2 * h2 / s;
+                let dL1 = 2.0 * h1 * h2 * h2 * (h1 + 2.0 * h2) / (s * s);
+                let dL2 = 2.0 * h2 * h1 * h1 * (h2 + 2.0 * h1) / (s * s);
+                let Gm = 0.5 * (G1 + G2);
+                (L * Gm, dL1 * Gm + 0.5 * L * dG1, dL2 * Gm + 0.5 * L * dG2)
+            }
+        }
+    }
+}
+
 /// Physical inputs of one tire-film solve (SI units).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TireFilmParams {
@@ -68,6 +114,8 @@ pub struct TireFilmParams {
     /// Turbulent-film correction (Hirs' bulk flow, [`super::turbulence`]); `None` = laminar
     /// (the dissertation's film).
     pub turbulence: Option<Turbulence>,
+    /// The Poiseuille conductance on a face ([`FaceConductance`]).
+    pub face_conductance: FaceConductance,
 }
 
 /// The dimensionless problem.
@@ -300,6 +348,7 @@ mod tests {
             cells_y: 10,
             scheme: FluxScheme::Upwind,
             turbulence: None,
+            face_conductance: FaceConductance::Arithmetic,
         }
     }
 
@@ -318,6 +367,105 @@ mod tests {
             let total: f64 = t.area.iter().sum();
             let domain = (t.grid.x1 - t.grid.x0) * (t.grid.y1 - t.grid.y0);
             assert!((total - domain).abs() < 1e-12);
+        }
+    }
+
+    /// The linear-gap face conductance is what it says: for a gap varying linearly over a
+    /// face, the conductance of the channel segment Δ / ∫₀^Δ dx/ε(h(x)) (the 1-D Poiseuille
+    /// flux is constant along it). Checked against composite Simpson quadrature in ln h with
+    /// 4000 panels (error O(n⁻⁴); ≈ 1e-13 relative for these ratios, tolerance 1e-10) for
+    /// gap ratios from 1 to 1000, with the arithmetic mean (4.2e7 vs 1.1e13 at 1000: its
+    /// overestimate is the point of the option) printed by the assertion.
+    #[test]
+    fn linear_gap_face_is_the_channel_conductance() {
+        let t = TireFilm::new(&params()).unwrap();
+        let lam = t.lambda;
+        for (h1, h2) in [
+            (1.0, 1.0),
+            (1.0, 1.5),
+            (2.0, 1.0),
+            (1.0, 10.0),
+            (1.0, 1000.0),
+        ] {
+            // ∫₀¹ dx/ε(h(x)) with h = h1 + (h2 − h1)x, in s = ln h (dx = h ds/(h2 − h1)),
+            // where the integrand is smooth for any gap ratio
+            let n = 4000;
+            let integral = if h1 == h2 {
+                1.0 / t.conductance(h1, lam, true).0
+            } else {
+                let (s0, s1) = (h1.ln(), h2.ln());
+                let g = |u: f64| {
+                    let h = (s0 + (s1 - s0) * u).exp();
+                    h / t.conductance(h, lam, true).0
+                };
+                let mut sum = g(0.0) + g(1.0);
+                for k in 1..n {
+                    let w = if k % 2 == 1 { 4.0 } else { 2.0 };
+                    sum += w * g(k as f64 / n as f64);
+                }
+                sum / (3.0 * n as f64) * (s1 - s0) / (h2 - h1)
+            };
+            let exact = 1.0 / integral;
+            let (c1, c2) = (t.conductance(h1, lam, true), t.conductance(h2, lam, true));
+            let (lg, _, _) = FaceConductance::LinearGap.face(h1, c1, h2, c2);
+            let (am, _, _) = FaceConductance::Arithmetic.face(h1, c1, h2, c2);
+            assert!(
+                (lg / exact - 1.0).abs() < 1e-10,
+                "h {h1}/{h2}: linear gap {lg:e}, channel {exact:e} (arithmetic {am:e})"
+            );
+        }
+    }
+
+    /// The face conductances' derivatives in each node's gap against central differences
+    /// (step 1e-6 relative: truncation ~1e-12, round-off ~1e-10 of the value; tolerance
+    /// 1e-7), laminar and with Hirs' turbulent coefficients on either side of their laminar
+    /// crossing (a factor 12/k that varies with the gap).
+    #[test]
+    fn face_conductance_derivatives_match_finite_differences() {
+        let laminar = TireFilm::new(&params()).unwrap();
+        let mut p = params();
+        p.turbulence = Some(crate::wet::turbulence::Turbulence::blasius(998.21));
+        let turbulent = TireFilm::new(&p).unwrap();
+        for t in [&laminar, &turbulent] {
+            let lam = t.lambda;
+            // gaps around the turbulent film's laminar crossing (Re ≈ 980 along x)
+            let h_cross = 980.0 / t.reynolds_per_gap.max(1e-300);
+            let gaps = if t.params.turbulence.is_some() {
+                [0.3 * h_cross, 0.9 * h_cross, 3.0 * h_cross]
+            } else {
+                [0.01, 0.3, 7.0]
+            };
+            for face in [FaceConductance::Arithmetic, FaceConductance::LinearGap] {
+                for &h1 in &gaps {
+                    for &h2 in &gaps {
+                        for along in [true, false] {
+                            let f = |a: f64, b: f64| {
+                                face.face(
+                                    a,
+                                    t.conductance(a, lam, along),
+                                    b,
+                                    t.conductance(b, lam, along),
+                                )
+                            };
+                            let (e, d1, d2) = f(h1, h2);
+                            let (s1, s2) = (1e-6 * h1, 1e-6 * h2);
+                            let fd1 = (f(h1 + s1, h2).0 - f(h1 - s1, h2).0) / (2.0 * s1);
+                            let fd2 = (f(h1, h2 + s2).0 - f(h1, h2 - s2).0) / (2.0 * s2);
+                            let scale1 = e / h1;
+                            let scale2 = e / h2;
+                            assert!(
+                                (fd1 - d1).abs() < 1e-7 * scale1 && (fd2 - d2).abs() < 1e-7 * scale2,
+                                "{face:?} h {h1:e}/{h2:e}: d1 {d1:e} vs {fd1:e}, d2 {d2:e} vs {fd2:e}"
+                            );
+                            if h1 == h2 {
+                                // one gap: both averages are the node's own conductance
+                                let c = t.conductance(h1, lam, along).0;
+                                assert!((e / c - 1.0).abs() < 1e-14);
+                            }
+                        }
+                    }
+                }
+            }
         }
     }
 }
