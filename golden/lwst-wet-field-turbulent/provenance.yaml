@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: lwst-wet-field-turbulent
 tool_version: 0.1.0
-commit: 16d4056629a90836ca149e0f552700ca56b08183
+commit: e7f9bc617ed3895aaa037fce14efeb5e9b550801
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless lwst-wet-field-turbulent
 seed: 3719

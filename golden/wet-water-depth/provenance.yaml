@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-water-depth
 tool_version: 0.1.0
-commit: 6de6a10ba32f5ba47863e42aa7e79f040ef51f7e
+commit: e7f9bc617ed3895aaa037fce14efeb5e9b550801
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-water-depth
 seed: 314

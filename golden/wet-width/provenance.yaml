@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-width
 tool_version: 0.1.0
-commit: b4f7c22894ad7fbac230f8047143332a7a334583
+commit: e7f9bc617ed3895aaa037fce14efeb5e9b550801
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-width
 seed: 314

@@ -207,7 +207,7 @@ pub fn tire_film_patch(
         cells_y: cells,
         scheme: crate::wet::FluxScheme::Upwind,
         turbulence: None,
-        face_conductance: crate::wet::FaceConductance::Arithmetic,
+        face_conductance: crate::wet::FaceConductance::LinearGap,
     }
 }
 
@@ -225,15 +225,20 @@ pub fn tire_film_turbulent(cells: usize, speed: f64, depth: f64) -> crate::wet::
 /// 85 mm point at its full level — 40² cells, 45 mph, 1 mm of water, 25 psi. The
 /// continuation converges up to 0.87 of the target λ and stalls from 0.93 on; the film at
 /// the target lifts ≈ 94 % of the load, where its 80 and 90 mm neighbours rest on the film
-/// floor (docs/models/wet.md, "Pseudo-transient continuation").
+/// floor (docs/models/wet.md, "Pseudo-transient continuation"). With the arithmetic face
+/// mean, in which it was found: with the linear-gap default (session 13) every film of
+/// that sweep is lifted and the continuation converges.
 pub fn tire_film_lambda_stall() -> crate::wet::TireFilmParams {
-    tire_film_patch(
-        40,
-        45.0 * crate::units::MPH,
-        1e-3,
-        25.0 * crate::units::PSI,
-        0.085,
-    )
+    crate::wet::TireFilmParams {
+        face_conductance: crate::wet::FaceConductance::Arithmetic,
+        ..tire_film_patch(
+            40,
+            45.0 * crate::units::MPH,
+            1e-3,
+            25.0 * crate::units::PSI,
+            0.085,
+        )
+    }
 }
 
 /// The pavement of the §3.6 parametric study as the scenes give it (`wet-speed`,

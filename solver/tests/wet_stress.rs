@@ -107,7 +107,17 @@ proptest! {
                 for v in [f.lift, f.contact_load, f.viscous_drag, f.pressure_drag, f.min_film] {
                     prop_assert!(v.is_finite(), "non-finite force in {f:?}");
                 }
-                prop_assert!(f.viscous_drag >= 0.0, "negative viscous drag {}", f.viscous_drag);
+                // The film's total drag on the tire is ≥ 0: with ambient pressure on the
+                // boundary the film pushes the tire and the pavement with opposite forces, and
+                // the pavement's power −F·V is the film's dissipation, ≥ 0. Its viscous part
+                // alone is not bounded on coarse grids: a lifted film's Poiseuille shear
+                // (h/2)∂p/∂x and its pressure drag nearly cancel and are under-resolved apart
+                // (5 m/s, 0.1 mm water, 100 kPa, smooth, linear-gap faces: viscous −38.3 /
+                // −1.7 / 1.9 / 3.6 N at 8 / 16 / 32 / 64 cells, the sum 47.8 / 11.1 / 7.1 /
+                // 5.4 N; docs/models/wet.md, "Face conductance"). Until session 13 this
+                // asserted viscous ≥ 0, which held while coarse films rested on h_min.
+                let total = f.viscous_drag + f.pressure_drag;
+                prop_assert!(total >= 0.0, "negative total drag {total} ({f:?})");
                 prop_assert!(mass_error <= 1e-3, "water balance {mass_error:e}");
                 // p ≥ 0 to within the Newton tolerance on the complementarity rows
                 prop_assert!(s.pressure.iter().all(|p| *p >= -1e-6), "negative pressure");

@@ -297,10 +297,10 @@ fn resolve_wet_numerics(
         face_conductance: match choice(
             w.face_conductance.as_deref(),
             "numerics.wet.face_conductance",
-            "arithmetic",
+            "linear_gap",
         )? {
-            "linear_gap" => "linear_gap",
-            _ => "arithmetic",
+            "arithmetic" => "arithmetic",
+            _ => "linear_gap",
         },
         min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
         inlet_length: q(&w.inlet_length, "inlet_length")?,

@@ -590,7 +590,7 @@ fn a_section_that_is_not_a_mapping_is_named_as_such() {
     }
 }
 
-/// The face conductance is a choice: it resolves (default `arithmetic`), round-trips, and an
+/// The face conductance is a choice: it resolves (default `linear_gap`), round-trips, and an
 /// unknown value is named with the allowed ones.
 #[test]
 fn face_conductance_is_a_checked_choice() {
@@ -601,9 +601,9 @@ fn face_conductance_is_a_checked_choice() {
         )
     };
     let default = load_str(&wet("grid: 12"), None).unwrap();
-    assert_eq!(default.base.numerics.wet.face_conductance, "arithmetic");
-    let a = load_str(&wet("grid: 12, face_conductance: linear_gap"), None).unwrap();
-    assert_eq!(a.base.numerics.wet.face_conductance, "linear_gap");
+    assert_eq!(default.base.numerics.wet.face_conductance, "linear_gap");
+    let a = load_str(&wet("grid: 12, face_conductance: arithmetic"), None).unwrap();
+    assert_eq!(a.base.numerics.wet.face_conductance, "arithmetic");
     let b = load_str(&skid_spec::emit::resolved_yaml(&a, "t"), None).unwrap();
     assert_eq!(a, b);
     expect(

@@ -609,7 +609,10 @@ fn fig_3_14(level: Level) -> Result<Produced, RunError> {
             if interior_min(total) {
                 format!("agrees: the total drag has an interior minimum; {parts}")
             } else {
-                format!("does not agree: the total drag has no interior minimum; {parts}; the tire rests on the h_min floor at 30 mph")
+                format!(
+                    "does not agree: the total drag has no interior minimum; {parts}; the film lifts {} of the load at 30 mph",
+                    lift_range(&c.lift)
+                )
             }
         },
     )
@@ -630,14 +633,29 @@ fn fig_3_15(level: Level) -> Result<Produced, RunError> {
                 "agrees: the total drag falls with speed".into()
             } else if rising(total) {
                 format!(
-                    "does not agree: the total drag rises with speed (almost all of it is the viscous shear ηV/h_min over the contact: the film lifts at most {:.1} N of the load)",
-                    c.lift.iter().fold(0.0f64, |m, p| m.max(p.1))
+                    "does not agree: the total drag rises with speed (the film lifts {} of the load)",
+                    lift_range(&c.lift)
                 )
             } else {
                 "does not agree: the total drag is not monotone in speed".into()
             }
         },
     )
+}
+
+/// The film lift of a sweep as text: "4497 N", or "4497–4542 N" from the smallest to the
+/// largest.
+fn lift_range(lift: &[(f64, f64)]) -> String {
+    let (lo, hi) = lift
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    if format!("{lo:.0}") == format!("{hi:.0}") {
+        format!("{lo:.0} N")
+    } else {
+        format!("{lo:.0}–{hi:.0} N")
+    }
 }
 
 /// Index of the largest y.
@@ -886,12 +904,17 @@ fn fig_pressure_field(f: &SmoothFilm, transient: bool) -> Produced {
         seconds: f.seconds,
         table: t,
         svg,
-        agreement: format!(
-            "does not agree: the dissertation iterated until the film lifted the tire (UL ≥ W, §3.4.1.1); skid's film peaks at {peak:.1} kPa and lifts {lift:.1} N of {:.0} N — the tire rests on the h_min floor (docs/models/wet.md)",
-            f.film.params.load
-        ),
+        agreement: {
+            let load = f.film.params.load;
+            let share = 100.0 * lift / load;
+            if share >= 99.0 {
+                format!("agrees: the film lifts the tire, as the dissertation's iteration to UL ≥ W does (§3.4.1.1): it peaks at {peak:.1} kPa and carries {lift:.0} N of {load:.0} N")
+            } else {
+                format!("does not agree: the dissertation iterated until the film lifted the tire (UL ≥ W, §3.4.1.1); skid's film peaks at {peak:.1} kPa and carries {lift:.0} N of {load:.0} N ({share:.1} %), the rest solid contact at h_min (docs/models/wet.md)")
+            }
+        },
         error: format!(
-            "Newton tolerance {:.0e} on the scaled residual ({}); the steady film's drag moves ±2 % over 24–96 cells (docs/reports/convergence.md)",
+            "Newton tolerance {:.0e} on the scaled residual ({}); the steady film's grid ladder, 12–96 cells: docs/reports/convergence.md",
             if transient { crate::wet_tire::TRANSIENT_TOLERANCE_FACTOR * f.tolerance } else { f.tolerance },
             if transient { format!("{} steps over a smooth pavement", f.steps) } else { "steady".into() }
         ),

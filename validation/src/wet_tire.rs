@@ -121,10 +121,10 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
             FluxScheme::Upwind
         },
         turbulence: water.turbulence,
-        face_conductance: if w.face_conductance == "linear_gap" {
-            FaceConductance::LinearGap
-        } else {
+        face_conductance: if w.face_conductance == "arithmetic" {
             FaceConductance::Arithmetic
+        } else {
+            FaceConductance::LinearGap
         },
     }
 }

@@ -510,14 +510,17 @@ mod tests {
     /// 48 cells (sequenced through 24), 30 mph, 1 mm of water. Both solves stop at a scaled
     /// residual of 1e-9, so their films differ by about that: drag and lift within 1e-7
     /// relative, every pressure within 1e-6 p_h. The sequenced fine solve needs fewer
-    /// fine-grid iterations than the continuation.
+    /// fine-grid iterations than the continuation. With the arithmetic face mean (the
+    /// film resting on the h_min floor): with the linear-gap default the film is lifted and
+    /// the sequenced fine solve does not converge within the Newton budget at 48 cells, so
+    /// `steady_smooth` falls back to the continuation (docs/models/wet.md, "Face
+    /// conductance").
     #[test]
     fn grid_sequencing_reaches_the_continuation_film() {
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            SEQUENCING_CELLS,
-            30.0 * crate::units::MPH,
-            1e-3,
-        ))
+        let t = TireFilm::new(&crate::wet::TireFilmParams {
+            face_conductance: crate::wet::FaceConductance::Arithmetic,
+            ..crate::test_problems::tire_film(SEQUENCING_CELLS, 30.0 * crate::units::MPH, 1e-3)
+        })
         .unwrap();
         let r = vec![0.0; t.len()];
         let settings = SteadySettings::default();
@@ -633,10 +636,15 @@ mod tests {
     /// can reach (16², 30 mph, a deterministic ±500 H_min pavement — 5 mm, far beyond any
     /// road; the march held to 4 steps) reports both failures as data: the continuation's
     /// error exactly as it is without the fallback, the march's steps, its steady-residual
-    /// history and its last failing solve, and the Newton iterations of both.
+    /// history and its last failing solve, and the Newton iterations of both. With the
+    /// arithmetic face mean: with the linear-gap default even this start converges.
     #[test]
     fn failed_fallback_reports_both_failures() {
-        let t = marching_film();
+        let t = TireFilm::new(&crate::wet::TireFilmParams {
+            face_conductance: crate::wet::FaceConductance::Arithmetic,
+            ..crate::test_problems::tire_film(16, 30.0 * crate::units::MPH, 1e-3)
+        })
+        .unwrap();
         let r: Vec<f64> = (0..t.len())
             .map(|k| {
                 let mut z = (k as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
@@ -785,7 +793,12 @@ mod tests {
     /// the difference is ≥ 100× larger (5e-3 of max P measured).
     #[test]
     fn coupled_film_matches_gauss_seidel_jfo_on_its_own_gap() {
-        let p = crate::test_problems::tire_film(12, 30.0 * crate::units::MPH, 50e-3);
+        // the Gauss–Seidel JFO solver (`cavitation.rs`, shared with the rigid validation
+        // problems) takes the arithmetic face mean of eq. 3.10: compare like with like
+        let p = crate::wet::TireFilmParams {
+            face_conductance: crate::wet::FaceConductance::Arithmetic,
+            ..crate::test_problems::tire_film(12, 30.0 * crate::units::MPH, 50e-3)
+        };
         let t = TireFilm::new(&p).unwrap();
         let r = vec![0.0; t.len()];
         let (start, _) =

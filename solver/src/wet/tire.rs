@@ -41,7 +41,6 @@ pub enum FaceConductance {
     /// gap that is smooth on the grid, but where a node at the film threshold h_min borders a
     /// valley of gap h ≫ h_min the face takes half the valley's h³ — (h/h_min)³/2 times what
     /// the narrow gap lets through.
-    #[default]
     Arithmetic,
     /// $\bar\varepsilon_f = \dfrac{2H_1^2H_2^2}{H_1 + H_2}\,\tfrac12(g_1 + g_2)/\lambda$ with
     /// $g = \varepsilon\lambda/H^3$ (1 for a laminar film): the conductance of a face whose gap
@@ -49,7 +48,10 @@ pub enum FaceConductance {
     /// (the flux of a 1-D Poiseuille channel is constant, so Δp = 12ηq∫dx/h³); the same as the
     /// arithmetic mean to second order where the gap is smooth, and limited by the narrow
     /// gap where it is not (≈ 2H_1²H_2 for H_2 ≫ H_1). A turbulent film's factor 12/k
-    /// (Hirs) is averaged arithmetically on top.
+    /// (Hirs) is averaged arithmetically on top. The default since session 13: on coarse
+    /// grids it reaches the regime the arithmetic mean reaches only when the grid resolves
+    /// the contact edge (docs/models/wet.md, "Face conductance").
+    #[default]
     LinearGap,
 }
 
@@ -348,7 +350,7 @@ mod tests {
             cells_y: 10,
             scheme: FluxScheme::Upwind,
             turbulence: None,
-            face_conductance: FaceConductance::Arithmetic,
+            face_conductance: FaceConductance::default(),
         }
     }
 
