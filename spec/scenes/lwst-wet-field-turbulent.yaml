@@ -2,12 +2,12 @@
 # turbulent-film correction beyond the dissertation's laminar film (its §3.8 limitation):
 # Hirs' bulk flow with Blasius' constants, no laminar range (`turbulence: {}`; see
 # docs/models/wet.md "Turbulent film"). Same tire, pavement, water and numerics, so that
-# the two wet.csv files compare row by row. Measured at full (40² x 120): the film lifts
-# 1.7 / 22 / 74 / 89 % of the load at 30 / 40 / 50 / 60 mph (laminar: < 0.1 %), in the
-# range of the empirical hydroplaning speeds the hydroplaning analysis reports for this
-# scene; about 5x the laminar run time (the lifted films take more Newton iterations).
-# The lift is grid-dependent (at 40 mph 28 N at 32 cells, 1073 N at 40:
-# docs/reports/convergence.md), a regime indication rather than a converged number.
+# the two wet.csv files compare row by row. With the linear-gap face conductance (the
+# default since session 13) the laminar film already carries ≈ 93–96 % of the load at every
+# speed, and the correction raises the drag rather than the lift (40 mph at full: 14.2 N
+# turbulent, 10.8 N laminar; its grid ladder settles to 0.4 % from 32 to 40 cells,
+# docs/reports/convergence.md). Until session 12, with the arithmetic face, the laminar
+# film carried < 0.1 % and the turbulent one 1.7 / 22 / 74 / 89 % at 30 / 40 / 50 / 60 mph.
 schema: 1
 name: lwst-wet-field-turbulent
 title: "LWST field comparison with a turbulent film, 6.5 mm water, MTD 1.12 mm (§3.7 beyond the dissertation)"

@@ -12,9 +12,9 @@
 # at 100 — cannot resolve the texture; point samples alias it into node heights that jump by the full rms at every step),
 # on 40 × 40 cells and 120 steps at the full level — the dissertation's 100 × 100 cells and
 # 1500 steps do not fit a run of minutes with skid's direct Newton solve (its steady rough
-# start alone took > 12 min at 100², 2 cores). The drag converges to first order in the cell
-# size (16/24/32/40 cells, 30 mph: 22.07/21.26/20.86/20.62 N; observed order 1.04, Richardson
-# extrapolate 19.71 N, so 40 cells are ≈ 5 % high; docs/reports/convergence.md, rerun by
+# start alone took > 12 min at 100², 2 cores). The drag is not in its asymptotic range
+# (16/24/32/40 cells, 30 mph: 9.58/8.71/8.91/9.54 N with the linear-gap face of session 13 —
+# the cell average resolves more texture on finer grids; docs/reports/convergence.md, rerun by
 # `skid converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40`).
 schema: 1
 name: lwst-wet-field

@@ -28,9 +28,9 @@ analyses: [wet]
 # 40 × 40 cells and 120 steps, not the dissertation's 100 × 100 and 1500 — on this pavement
 # 64² does not converge (wet-speed at 30 and 60 mph) and 100² × 1500 would take about half an
 # hour per point (≈ 1 s per step, estimated from the 101² steady solve's 60 ms per Newton
-# iteration); the drag converges to first order in the cell size (wet-speed, 16/24/32/40
-# cells at 30 mph: 21.29/20.51/20.13/19.91 N, observed order 1.11, Richardson extrapolate
-# 19.12 N, so 40 cells are ≈ 4 % high; docs/reports/convergence.md). ci keeps 16 × 16 and
+# iteration, with the arithmetic face of until session 12); the drag is not in its
+# asymptotic range (wet-speed, 16/24/32/40 cells at 30 mph: 9.90/8.84/8.96/9.18 N with the
+# linear-gap face of session 13, 4 % from 24 to 40 cells; docs/reports/convergence.md). ci keeps 16 × 16 and
 # 24 steps.
 numerics:
   wet: { grid: { full: 40 }, steps: { full: 120 } }

@@ -57,12 +57,12 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_steady_48x48",
-        "coupled tire film, steady smooth, 49² nodes (grid-sequenced through 25²: dry contact + λ continuation there, one Newton solve on 49²)",
+        "coupled tire film, steady smooth, 30 mph, 49² nodes, linear-gap faces (the sequenced start from 25² does not converge within the Newton budget; the λ continuation on 49² itself)",
         "part of the 50 ms on 101² (#5)",
     ),
     (
         "wet_tire_steady_100x100",
-        "coupled tire film, steady smooth, 101² nodes (grid-sequenced through 51² and 26²)",
+        "coupled tire film, steady smooth, 30 mph, 101² nodes, linear-gap faces (sequenced from 51², which itself falls back to its λ continuation)",
         "< 50 ms (#5)",
     ),
     (
