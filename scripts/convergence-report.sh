@@ -51,11 +51,13 @@ MD
   cat <<'MD'
 ```
 
-**Not in the asymptotic range.** The drag falls from 12 to 48 cells and rises again at 96:
-the differences change sign, so no observed order is claimed (`skid converge` reports none
-for an oscillating ladder). The drag is almost all viscous shear over the contact at h_min,
-and the contact boundary moves across nodes as the grid is refined, so the drag carries a
-node-scale (first-order, sign-changing) error; the spread over 24–96 cells is ±2 %.
+**Not in the asymptotic range.** With the linear-gap face conductance (the default since
+session 13) the film lifts the tire at every level — 4450 / 4632 / 4685 / 4687 N of the
+4850 N load at 12 / 24 / 48 / 96 cells — and the drag falls from 12 to 48 cells, then moves by
+0.8 % to 96: the differences change sign, so no observed order is claimed (`skid converge`
+reports none for an oscillating ladder). With the arithmetic face (until session 12) the
+same ladder rested on the h_min floor at ≈ 44 N and the film lifted the tire only at 200
+cells (docs/models/wet.md, "Face conductance").
 
 ## Wet model: rough transient on the field pavement (`lwst-wet-field`, the default scene), total drag at 30 mph against grid cells (nominal order 1)
 
@@ -84,11 +86,17 @@ MD
   cat <<'MD'
 ```
 
-Both ladders stop at 40 cells, the scenes' full level: on the §3.6 pavement 64² does not
-converge, and on the field pavement the film lift jumps from 2 N to 722 N at 48 cells, with
-nearly every step needing a fallback (docs/models/wet.md) — the dissertation's 25–201 cells
-are out of reach. Over 16–40 the drag fits D∞ + c/N (first order, as the upwind wedge and
-the contact edge are): 40 cells are ≈ 5 % above the extrapolate on both pavements.
+**Neither ladder is in the asymptotic range** (session 13, linear-gap face): the drag falls
+from 16 to 24 cells and rises from 24 to 40, by 9.5 % on the field pavement and 3.9 % on the
+§3.6 pavement, so no order and no error estimate is claimed for these scenes' drag. On the
+field pavement the cell average keeps more of the texture as the cells shrink (resolved rms
+0.037 mm at 16 cells, 0.086 mm at 40; docs/models/wet.md), and the lifted film's drag rises
+with the roughness it sees, so each grid solves a slightly rougher problem; the
+point-sampled §3.6 pavement shows the same rise with a smaller amplitude. Both ladders stop at
+40 cells, the scenes' full level (each level costs ≈ 2.5× the last; the dissertation's
+25–201 cells are out of reach). With the arithmetic face (until session 12) the drag fitted
+D∞ + c/N over 16–40 with the tire resting on the h_min floor; that regime was the face's
+leak (docs/models/wet.md, "Face conductance").
 
 ## Wet model: the turbulent film on the field pavement (`lwst-wet-field-turbulent`), total drag and contact load at 40 mph against grid cells (nominal order 1)
 
@@ -112,11 +120,12 @@ MD
   cat <<'MD'
 ```
 
-**Not in the asymptotic range.** At 40 mph the turbulent film carries 19–28 N of the
-4826 N load from 16 to 32 cells and 1073 N at 40: the grid decides whether the film starts to
-lift the tire, so the drag's observed order falls to 0.28 (flagged) and no error estimate is
-claimed for the turbulent curve of Fig. 3.19 (its lift shares at full are a regime
-indication, not converged numbers).
+**Settling, not asymptotic.** With the linear-gap face (session 13) the 40 mph turbulent
+film is lifted at every level (contact 301 / 221 / 197 / 202 N of the 4826 N load at
+16 / 24 / 32 / 40 cells) and its drag settles, 16.89 / 14.87 / 14.16 / 14.21 N: 0.4 % from 32
+to 40 cells, but the differences change sign, so no order and no error estimate is claimed.
+With the arithmetic face (until session 12) the film carried 19–28 N from 16 to 32 cells and
+1073 N at 40: the grid decided whether it lifted the tire at all.
 
 ## FE model: sliding cell on 2 mm hemispheres (`fe-sliding-2d`), friction at 30 mph against time steps per pitch
 

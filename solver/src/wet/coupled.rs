@@ -10,7 +10,8 @@
 //!   \sigma\,[(\theta H)_k - (\theta H)_k^{old}]/\Delta T = 0$, $\varepsilon = H^3/\lambda$
 //!   (a turbulent film: $(12/k_{x,y})\,H^3/\lambda$ on the x and y faces, Hirs' coefficients,
 //!   [`TireFilm::conductance`]),
-//!   $\bar\varepsilon_f$ the face average, δ_X the upwind (or second-order upwind) difference,
+//!   $\bar\varepsilon_f$ the face conductance (linear-gap by default, or the arithmetic mean:
+//!   [`super::tire::FaceConductance`]), δ_X the upwind (or second-order upwind) difference,
 //!   σ = 1 for a backward-Euler time step, 0 steady. The inlet column supplies
 //!   $\theta H = \min(H, 2D)$ (the standing water layer, starved inlet); P = 0 on the
 //!   boundary.
@@ -973,11 +974,6 @@ mod tests {
         (t, rough, s)
     }
 
-    /// The film `t` made turbulent ([`crate::wet::turbulence`], Blasius constants, laminar
-    /// range none) with a water density that puts the geometric mean of the smallest and
-    /// largest gap of `s` at Re = 1500, above where Hirs' k_x overtakes 12 (Re ≈ 980): the
-    /// nodes then sit on both branches (laminar where Hirs' value is below 12, turbulent
-    /// above) — asserted, so that the tests see both.
     /// The same film with another face conductance.
     fn with_face(t: &TireFilm, face: FaceConductance) -> TireFilm {
         let mut p = t.params.clone();
@@ -985,6 +981,11 @@ mod tests {
         TireFilm::new(&p).unwrap()
     }
 
+    /// The film `t` made turbulent ([`crate::wet::turbulence`], Blasius constants, laminar
+    /// range none) with a water density that puts the geometric mean of the smallest and
+    /// largest gap of `s` at Re = 1500, above where Hirs' k_x overtakes 12 (Re ≈ 980): the
+    /// nodes then sit on both branches (laminar where Hirs' value is below 12, turbulent
+    /// above) — asserted, so that the tests see both.
     fn turbulent(t: &TireFilm, rough: &[f64], s: &FilmState) -> TireFilm {
         let gaps = floored_gap(t, rough, s);
         let (lo, hi) = gaps
