@@ -642,7 +642,7 @@ mod tests {
     fn failed_fallback_reports_both_failures() {
         let t = TireFilm::new(&crate::wet::TireFilmParams {
             face_conductance: crate::wet::FaceConductance::Arithmetic,
-            ..crate::test_problems::tire_film(16, 30.0 * crate::units::MPH, 1e-3)
+            ..marching_film().params
         })
         .unwrap();
         let r: Vec<f64> = (0..t.len())
