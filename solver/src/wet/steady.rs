@@ -107,9 +107,24 @@ pub fn steady(
 /// keep the plain continuation.
 pub const SEQUENCING_CELLS: usize = 48;
 
-/// The steady smooth film: by grid sequencing on fine grids ([`SEQUENCING_CELLS`]), falling
-/// back to the λ continuation on the grid itself if the interpolated start does not
-/// converge.
+/// Newton budget of the direct solve from the interpolated coarse film (skid's choice,
+/// session 14): where it converges it does so in 16–44 iterations; where it does not, the
+/// march takes over, and every iteration spent first is lost. Measured (smooth, 1 mm,
+/// budget 15 / 25 / 60): 48² at 30 mph 0.79 / 0.93 / 1.77 s, at 65 mph 1.03 / 1.11 / 2.07 s;
+/// 100² at 30 mph 6.9 / 1.9 / 3.3 s (15 is too few for the direct solve that converges),
+/// at 65 mph 6.8 / 7.3 / 13.5 s.
+pub const SEQUENCED_ITERATIONS: usize = 25;
+
+/// The steady smooth film: by grid sequencing on fine grids ([`SEQUENCING_CELLS`]). If the
+/// Newton solve from the interpolated coarse film does not converge within
+/// [`SEQUENCED_ITERATIONS`], the pseudo-transient
+/// march ([`pseudo_transient`]) continues from that same start (session 14: with the
+/// linear-gap face the direct solve from the interpolated film fails on most fine grids —
+/// 48² at 30 and 65 mph, 101² at 65 mph — and the fallback was the whole λ continuation on the
+/// fine grid; the march reaches the film in 6 pseudo-time steps, 46–75 Newton iterations,
+/// and 101² at 65 mph takes 7.3 s instead of 43.5 s, the same film, docs/models/wet.md
+/// "Grid sequencing"). Only if the march fails too does the λ continuation run on the grid
+/// itself.
 fn steady_smooth(
     t: &TireFilm,
     roughness: &[f64],
@@ -129,24 +144,33 @@ fn steady_smooth(
             // the fine solve then failed and fell back to the continuation.)
             let start = interpolated(&coarse, &cs, t).lifted_over(t, roughness);
             let sys = System::steady(t, roughness);
-            if let Ok((state, rep)) = solve(
-                &sys,
-                &start,
-                &settings.newton,
-                &mut patterns.wet,
-                "steady",
-                0,
-            ) {
+            // (fine-grid iterations, march steps, state, last report) of the direct solve or,
+            // failing it, of the march from the same start (the failed solve's iterations
+            // counted)
+            let direct = NewtonSettings {
+                max_iterations: settings.newton.max_iterations.min(SEQUENCED_ITERATIONS),
+                ..settings.newton
+            };
+            let fine = match solve(&sys, &start, &direct, &mut patterns.wet, "steady", 0) {
+                Ok((state, rep)) => Some((rep.iterations, 0, state, rep)),
+                Err(e) if settings.pseudo_transient => {
+                    pseudo_transient(t, roughness, &start, settings, &mut patterns.wet)
+                        .ok()
+                        .map(|m| (e.iterations() + m.iterations, m.steps, m.state, m.last))
+                }
+                Err(_) => None,
+            };
+            if let Some((fine_iterations, steps, state, last)) = fine {
                 let mut stages = crep.stages;
-                stages.push((t.lambda, rep.iterations));
+                stages.push((t.lambda, fine_iterations));
                 return Ok((
                     state,
                     SteadyReport {
                         stages,
-                        iterations: rep.iterations + crep.iterations,
+                        iterations: fine_iterations + crep.iterations,
                         coarse_iterations: crep.iterations,
-                        pseudo_transient_steps: crep.pseudo_transient_steps,
-                        last: rep,
+                        pseudo_transient_steps: crep.pseudo_transient_steps + steps,
+                        last,
                     },
                 ));
             }
@@ -235,6 +259,7 @@ fn continuation(
     let mut lambda = t.lambda * settings.continuation_start;
     let mut factor = settings.continuation_factor;
     let mut pseudo_steps = 0;
+    let mut first_retries = 0;
     let last = loop {
         let sys = System {
             film_on: true,
@@ -263,10 +288,20 @@ fn continuation(
                 }
                 lambda = (lambda * factor).min(t.lambda);
             }
+            Err(e) if stages.is_empty() => {
+                // the first stage from the dry contact failed: start one rung higher (at
+                // most FIRST_STAGE_RETRIES times, never beyond the target)
+                if first_retries == FIRST_STAGE_RETRIES || lambda >= t.lambda {
+                    return Err(e);
+                }
+                first_retries += 1;
+                iterations += e.iterations();
+                lambda = (lambda * settings.continuation_factor).min(t.lambda);
+            }
             Err(e) => {
                 let previous = stages.last().map_or(lambda / factor, |s| s.0);
                 factor = factor.sqrt();
-                if stages.is_empty() || (factor < 1.05 && !settings.pseudo_transient) {
+                if factor < 1.05 && !settings.pseudo_transient {
                     return Err(e);
                 }
                 if factor < 1.05 {
@@ -296,6 +331,13 @@ fn continuation(
         },
     ))
 }
+
+/// How many times the λ continuation may restart one rung (× `continuation_factor`) higher
+/// when its first stage, the film switched on over the dry contact at
+/// `continuation_start` × λ, does not converge (skid's choice, session 14: the smooth 65 mph
+/// film at 25 cells failed at 1e-4 λ and converges from 1e-3 λ — and from 1e-5 and 1e-2 λ; 12,
+/// 24, 48 and 100 cells converge at 1e-4 λ).
+pub const FIRST_STAGE_RETRIES: usize = 2;
 
 /// Steps of the pseudo-transient fallback, failed ones included (skid's choice: the one
 /// smooth steady film that needed it, wet-width's 85 mm point at 40², took 36 steps).
@@ -506,19 +548,87 @@ mod tests {
     use super::*;
     use crate::wet::forces::tire_forces;
 
+    /// The λ continuation restarts one rung higher when its first stage fails
+    /// ([`FIRST_STAGE_RETRIES`]): the smooth 65 mph film on 25 cells (1 mm of water) fails
+    /// its first stage at 1e-4 λ (asserted, with the restart switched off) and converges
+    /// with it, its first converged stage at 1e-3 λ; the film it reaches carries the load
+    /// (the converged load balance, to the 1e-9 tolerance).
+    #[test]
+    fn continuation_restarts_a_failed_first_stage() {
+        let t = TireFilm::new(&crate::test_problems::tire_film(
+            25,
+            65.0 * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap();
+        let r = vec![0.0; t.len()];
+        let settings = SteadySettings::default();
+        let mut dry = Patterns::default();
+        let start = FilmState::winkler_contact(&t, &r);
+        let dry_sys = System {
+            film_on: false,
+            ..System::steady(&t, &r)
+        };
+        let (dry_state, _) =
+            solve(&dry_sys, &start, &settings.newton, &mut dry.dry, "dry", 0).expect("dry contact");
+        let first = System {
+            lambda: t.lambda * settings.continuation_start,
+            smoothing: STAGE_SMOOTHING,
+            ..System::steady(&t, &r)
+        };
+        assert!(
+            solve(
+                &first,
+                &dry_state.transported(&t, &r),
+                &settings.newton,
+                &mut None,
+                "steady",
+                0
+            )
+            .is_err(),
+            "the first stage converged: the restart is not exercised"
+        );
+        let (s, rep) = continuation(&t, &r, &settings, &mut Patterns::default()).unwrap();
+        let first_lambda = rep.stages[0].0 / t.lambda;
+        assert!(
+            (first_lambda / (settings.continuation_start * settings.continuation_factor) - 1.0)
+                .abs()
+                < 1e-12,
+            "first converged stage at {first_lambda:e} λ"
+        );
+        let load: f64 = (0..t.len())
+            .map(|k| t.area[k] * (s.pressure[k] + s.contact[k]))
+            .sum();
+        assert!(
+            (load / t.load - 1.0).abs() < 1e-9,
+            "load {load} of {}",
+            t.load
+        );
+    }
+
     /// Grid sequencing reaches the same film as the λ continuation on the fine grid itself:
-    /// 48 cells (sequenced through 24), 30 mph, 1 mm of water. Both solves stop at a scaled
-    /// residual of 1e-9, so their films differ by about that: drag and lift within 1e-7
-    /// relative, every pressure within 1e-6 p_h. The sequenced fine solve needs fewer
-    /// fine-grid iterations than the continuation. With the arithmetic face mean (the
-    /// film resting on the h_min floor): with the linear-gap default the film is lifted and
-    /// the sequenced fine solve does not converge within the Newton budget at 48 cells, so
-    /// `steady_smooth` falls back to the continuation (docs/models/wet.md, "Face
-    /// conductance").
+    /// 48 cells (sequenced through 24), 30 mph, 1 mm of water, with both face conductances.
+    /// With the arithmetic face (the film resting on the h_min floor) the direct solve from
+    /// the interpolated coarse film converges; with the linear-gap default (the film lifted)
+    /// it does not within [`SEQUENCED_ITERATIONS`] and the pseudo-transient march from the
+    /// same start takes over (asserted: the test covers both paths). Both solves stop at a
+    /// scaled residual of 1e-9, so their films differ by about that: drag and lift within
+    /// 1e-7 relative, every pressure within 1e-6 p_h. The sequenced fine solve needs fewer
+    /// fine-grid iterations than the continuation (the failed direct attempt counted).
     #[test]
     fn grid_sequencing_reaches_the_continuation_film() {
+        use crate::wet::FaceConductance;
+        for (face, marched) in [
+            (FaceConductance::Arithmetic, false),
+            (FaceConductance::LinearGap, true),
+        ] {
+            grid_sequencing_case(face, marched);
+        }
+    }
+
+    fn grid_sequencing_case(face: crate::wet::FaceConductance, marched: bool) {
         let t = TireFilm::new(&crate::wet::TireFilmParams {
-            face_conductance: crate::wet::FaceConductance::Arithmetic,
+            face_conductance: face,
             ..crate::test_problems::tire_film(SEQUENCING_CELLS, 30.0 * crate::units::MPH, 1e-3)
         })
         .unwrap();
@@ -526,7 +636,16 @@ mod tests {
         let settings = SteadySettings::default();
         let (seq, seq_rep) = steady(&t, &r, &settings, &mut Patterns::default()).unwrap();
         let (cont, cont_rep) = continuation(&t, &r, &settings, &mut Patterns::default()).unwrap();
-        assert!(seq_rep.coarse_iterations > 0, "sequencing was not used");
+        assert!(
+            seq_rep.coarse_iterations > 0,
+            "{face:?}: sequencing was not used"
+        );
+        assert_eq!(
+            seq_rep.pseudo_transient_steps > 0,
+            marched,
+            "{face:?}: {} march steps",
+            seq_rep.pseudo_transient_steps
+        );
         let fine = seq_rep.iterations - seq_rep.coarse_iterations;
         assert!(
             fine < cont_rep.iterations,
