@@ -57,12 +57,12 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_steady_48x48",
-        "coupled tire film, steady smooth, 30 mph, 49² nodes, linear-gap faces (the sequenced start from 25² does not converge within the Newton budget; the λ continuation on 49² itself)",
+        "coupled tire film, steady smooth, 30 mph, 49² nodes, linear-gap faces (sequenced from 25²: the direct solve from the interpolated film fails within its 25 iterations and the pseudo-transient march from it finishes, session 14)",
         "part of the 50 ms on 101² (#5)",
     ),
     (
         "wet_tire_steady_100x100",
-        "coupled tire film, steady smooth, 30 mph, 101² nodes, linear-gap faces (sequenced from 51², which itself falls back to its λ continuation)",
+        "coupled tire film, steady smooth, 30 mph, 101² nodes, linear-gap faces (sequenced 26² → 51² → 101²: 51² by the march after its direct solve fails, 101² by the direct solve, session 14)",
         "< 50 ms (#5)",
     ),
     (
