@@ -548,6 +548,63 @@ mod tests {
     use super::*;
     use crate::wet::forces::tire_forces;
 
+    /// Where the smooth film's remaining solid contact sits: the spring bed is the continuum
+    /// $k_a w - t_s\nabla^2 w = p + c$ with spreading length $\ell = \sqrt{t_s/k_a}$
+    /// (= √(LB)/100 for the dissertation's bed, `spring_bed.rs`: 1.68 mm for this patch,
+    /// L = W/(p_i B) = 352 mm, B = 80 mm), and at the lateral
+    /// edges y = ±B/2 the film pressure falls to 0 (the boundary condition), so within a few
+    /// ℓ of them the bed is no longer held off and returns to the pavement. Asserted on the
+    /// smooth 65 mph film at 50 cells (Δy = 1.6 mm ≈ ℓ, the strip resolved): the contact
+    /// carries 2–5 % of the load, all of it within 2 ℓ of the lateral edges (measured: 162 N
+    /// of 4850 N; 164 and 174 N at 100 and 200 cells, all within 3.6 mm), and the edge rows alone
+    /// carry part of it, not all (96 N at 50 cells, halving with Δy: their share of the strip is
+    /// their half cell).
+    #[test]
+    fn smooth_film_contact_is_the_lateral_edge_strip() {
+        let t = TireFilm::new(&crate::test_problems::tire_film(
+            50,
+            65.0 * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap();
+        let r = vec![0.0; t.len()];
+        let (s, _) = steady(&t, &r, &SteadySettings::default(), &mut Patterns::default()).unwrap();
+        let bed = t.params.bed;
+        let ell = (bed.tension / bed.foundation).sqrt();
+        let patch = (t.params.patch_length * t.params.width).sqrt() / 100.0;
+        assert!(
+            (ell / patch - 1.0).abs() < 1e-12,
+            "spreading length {ell} m"
+        );
+        let (nx, ny) = t.grid.shape();
+        let newtons = t.scales.p_h * t.scales.a * t.scales.a;
+        let (mut total, mut strip, mut edge_rows) = (0.0, 0.0, 0.0);
+        for j in 0..ny {
+            let from_edge = 0.5 * t.params.width - (t.grid.y(j) * t.scales.a).abs();
+            for i in 0..nx {
+                let k = j * nx + i;
+                let load = t.area[k] * s.contact[k] * newtons;
+                total += load;
+                if from_edge <= 2.0 * ell {
+                    strip += load;
+                }
+                if j == 0 || j == ny - 1 {
+                    edge_rows += load;
+                }
+            }
+        }
+        let share = total / t.params.load;
+        assert!((0.02..0.05).contains(&share), "contact share {share}");
+        assert!(
+            (strip / total - 1.0).abs() < 1e-9,
+            "{strip} N of {total} N within 2 ℓ of the edges"
+        );
+        assert!(
+            edge_rows < 0.8 * total,
+            "edge rows {edge_rows} N of {total} N"
+        );
+    }
+
     /// The λ continuation restarts one rung higher when its first stage fails
     /// ([`FIRST_STAGE_RETRIES`]): the smooth 65 mph film on 25 cells (1 mm of water) fails
     /// its first stage at 1e-4 λ (asserted, with the restart switched off) and converges
