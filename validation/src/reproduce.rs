@@ -1043,7 +1043,7 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
             )
         } else {
             format!(
-                "does not agree: the dissertation averaged a film that lifts the tire (UL ≥ W, §3.4.2); skid's averaged film carries at most {max_lift:.0} N of the {load:.0} N, the rest is solid contact below h_min ({})",
+                "does not agree: the dissertation averaged a film that lifts the tire (UL ≥ W, §3.4.2); skid's averaged film carries at most {max_lift:.0} N of the {load:.0} N, the rest is solid contact at the h_min floor ({})",
                 notes.join("; ")
             )
         },
@@ -1059,11 +1059,12 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
 /// 30 mph; the §3.6 pavement and 1 mm of water of `wet-speed`) against the grid (a, the
 /// steps one domain crossing plus 8, or 1500 at the full level) and against the number of
 /// time steps at a fixed grid (b). The dissertation's ladders (grid 25–201; 250–3000 steps
-/// on 100 cells) are out of reach: on this pavement 64² does not converge and 100² × 1500
-/// would take about half an hour per point (docs/models/wet.md, "§3.6 scenes' full level").
-/// The full level runs the ladders up to the scenes' production resolution instead — grid
-/// 16/24/32/40 with three domain crossings of steps, and 80/120/240/480 steps on 40 cells —
-/// and the ci level small ones; the verdict says which range was covered.
+/// on 100 cells) are out of reach: 100² × 1500 would take about half an hour per point
+/// (docs/models/wet.md, "§3.6 scenes' full level"). The full level runs the grid ladder from
+/// the dissertation's 25 cells to 64 (session 14: with the linear-gap face 50² and 64²
+/// converge on this pavement, 96 s and ≈ 5 min per point; until session 13 64² did not) with
+/// three domain crossings of steps, and 80/120/240/480 steps on 40 cells; the ci level runs
+/// small ones; the verdict says which range was covered.
 fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     let name = "wet-speed";
     let set = crate::cli::load_scene(name, Some(level))?;
@@ -1074,7 +1075,7 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
     let full = level == Level::Full;
     let ladder: Vec<(usize, usize)> = match (grid_ladder, full) {
         (true, false) => [8, 12, 16, 20].iter().map(|&g| (g, g + 8)).collect(),
-        (true, true) => [16, 24, 32, 40].iter().map(|&g| (g, 3 * g)).collect(),
+        (true, true) => [25, 32, 40, 50, 64].iter().map(|&g| (g, 3 * g)).collect(),
         (false, false) => [20, 24, 32, 48].iter().map(|&n| (16, n)).collect(),
         (false, true) => [80, 120, 240, 480].iter().map(|&n| (40, n)).collect(),
     };
@@ -1141,7 +1142,7 @@ fn fig_3_13(level: Level, grid_ladder: bool) -> Result<Produced, RunError> {
             100.0 * c
         ),
         (true, Some(c), true) if grid_ladder => format!(
-            "cannot tell: the dissertation's statement is about grids above 100 cells, beyond skid's reach on this pavement (64² does not converge; docs/models/wet.md); over {range} cells the drag converges to first order, changing by {:.2} % between the last two points",
+            "cannot tell: the dissertation's statement is about grids above 100 cells, beyond this ladder ({range} cells); the drag changes by {:.2} % between its last two points — on a white-noise pavement sampled at the nodes every grid sees new grid-scale texture, and the bed's spreading length (≈ 1.7 mm, the width scale of the lateral contact strip) is resolved only from ≈ 50 cells, so no asymptotic order is claimed (docs/models/wet.md, session 14)",
             100.0 * c
         ),
         (true, Some(c), true) if c < 0.02 => format!(
