@@ -34,9 +34,11 @@ analyses: [wet]
 # asymptotic range (wet-speed, 16/24/32/40 cells at 30 mph: 9.90/8.84/8.96/9.18 N with the
 # linear-gap face of session 13, 4 % from 24 to 40 cells; 25/32/40/50/64 cells with three domain
 # crossings of steps: 8.83/9.00/9.18/9.47/9.80 N, Fig. 3.13a at full; docs/reports/convergence.md). ci keeps 16 × 16 and
-# 24 steps.
+# 24 steps. The full level allows 150 Newton iterations per solve instead of 60 (session 14): the
+# 1 mm point then converges (17.26 N; session 13), 2 and 3 mm still fail at transient step 1,
+# each after ≈ 2.5 min instead of ≈ 45 s (docs/models/wet.md).
 numerics:
-  wet: { grid: { full: 40 }, steps: { full: 120 } }
+  wet: { grid: { full: 40 }, steps: { full: 120 }, max_iterations: { full: 150 } }
 sweep:
   path: pavement.rms
   values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]

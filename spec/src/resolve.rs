@@ -305,7 +305,11 @@ fn resolve_wet_numerics(
         min_film: q(&w.min_film, "min_film")?.expect("numerics.wet.min_film has a default"),
         inlet_length: q(&w.inlet_length, "inlet_length")?,
         tolerance: q(&w.tolerance, "tolerance")?.expect("numerics.wet.tolerance has a default"),
-        max_iterations: int_field(w.max_iterations, "numerics.wet.max_iterations", 60)?,
+        max_iterations: int_field(
+            per_level(w.max_iterations, level),
+            "numerics.wet.max_iterations",
+            60,
+        )?,
     })
 }
 

@@ -150,7 +150,7 @@ pub struct RawWetNumerics {
     pub min_film: Option<RawQuantity>,
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,
-    pub max_iterations: Option<u64>,
+    pub max_iterations: Option<PerLevel>,
     pub snapshot_step: Option<PerLevel>,
 }
 

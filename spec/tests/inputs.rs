@@ -434,18 +434,13 @@ fn fe_contact_friction_resolves_and_is_bounded() {
 fn per_level_counts_resolve_by_level() {
     use skid_spec::{load_str_with, Level};
     let s = format!(
-        "{BASE}numerics: {{ wet: {{ grid: {{ ci: 12, full: 40 }}, steps: {{ full: 90 }} }} }}\n"
+        "{BASE}numerics: {{ wet: {{ grid: {{ ci: 12, full: 40 }}, steps: {{ full: 90 }}, max_iterations: {{ full: 150 }} }} }}\n"
     );
     let ci = load_str_with(&s, None, Some(Level::Ci)).unwrap();
     let full = load_str_with(&s, None, Some(Level::Full)).unwrap();
-    assert_eq!(
-        (ci.base.numerics.wet.grid, ci.base.numerics.wet.steps),
-        (12, 24)
-    );
-    assert_eq!(
-        (full.base.numerics.wet.grid, full.base.numerics.wet.steps),
-        (40, 90)
-    );
+    let counts = |w: &skid_spec::resolve::WetNumerics| (w.grid, w.steps, w.max_iterations);
+    assert_eq!(counts(&ci.base.numerics.wet), (12, 24, 60));
+    assert_eq!(counts(&full.base.numerics.wet), (40, 90, 150));
     for a in [&ci, &full] {
         let b = load_str(&skid_spec::emit::resolved_yaml(a, "t"), None).unwrap();
         assert_eq!(*a, b);
@@ -467,6 +462,10 @@ fn per_level_counts_resolve_by_level() {
     expect(
         &format!("{BASE}numerics: {{ wet: {{ steps: {{ ci: ten }} }} }}\n"),
         &["numerics.wet.steps", "ten", "non-negative integer"],
+    );
+    expect(
+        &format!("{BASE}numerics: {{ wet: {{ max_iterations: {{ full: 0 }} }} }}\n"),
+        &["numerics.wet.max_iterations", "0", ">= 1"],
     );
     // the per-level value is still bounds-checked
     expect(

@@ -393,8 +393,19 @@ fn fig_wet_drag(
         }
     }
     let agreement = if c.total.len() < rows {
+        // the trend over the points that did converge, said as such (the verdict stays
+        // "cannot tell" for the dissertation's whole range)
+        let partial = if c.total.len() >= 2 {
+            format!(
+                "; over the {} converged points alone: {}",
+                c.total.len(),
+                verdict(&c)
+            )
+        } else {
+            String::new()
+        };
         format!(
-            "cannot tell: {} of {rows} points did not converge ({})",
+            "cannot tell: {} of {rows} points did not converge ({}){partial}",
             rows - c.total.len(),
             failed.join("; ")
         )

@@ -1255,8 +1255,8 @@ fn failed_wet_point_reports_its_history() {
             "values: [3 mm]",
         )
         .replace(
-            "steps: { full: 120 } }",
-            "steps: { full: 120 }, max_iterations: 25 }",
+            "max_iterations: { full: 150 } }",
+            "max_iterations: 25 }",
         );
     assert_eq!(
         one.matches("[3 mm]").count(),
