@@ -1254,10 +1254,7 @@ fn failed_wet_point_reports_its_history() {
             "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
             "values: [3 mm]",
         )
-        .replace(
-            "max_iterations: { full: 150 } }",
-            "max_iterations: 25 }",
-        );
+        .replace("max_iterations: { full: 150 } }", "max_iterations: 25 }");
     assert_eq!(
         one.matches("[3 mm]").count(),
         1,

@@ -548,6 +548,16 @@ mod tests {
     use super::*;
     use crate::wet::forces::tire_forces;
 
+    /// The smooth 65 mph film of `test_problems::tire_film` (1 mm of water) on `cells` cells.
+    fn smooth_film_65mph(cells: usize) -> TireFilm {
+        TireFilm::new(&crate::test_problems::tire_film(
+            cells,
+            65.0 * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap()
+    }
+
     /// Where the smooth film's remaining solid contact sits: the spring bed is the continuum
     /// $k_a w - t_s\nabla^2 w = p + c$ with spreading length $\ell = \sqrt{t_s/k_a}$
     /// (= √(LB)/100 for the dissertation's bed, `spring_bed.rs`: 1.68 mm for this patch,
@@ -561,12 +571,7 @@ mod tests {
     /// their half cell).
     #[test]
     fn smooth_film_contact_is_the_lateral_edge_strip() {
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            50,
-            65.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = smooth_film_65mph(50);
         let r = vec![0.0; t.len()];
         let (s, _) = steady(&t, &r, &SteadySettings::default(), &mut Patterns::default()).unwrap();
         let bed = t.params.bed;
@@ -607,17 +612,12 @@ mod tests {
 
     /// The λ continuation restarts one rung higher when its first stage fails
     /// ([`FIRST_STAGE_RETRIES`]): the smooth 65 mph film on 25 cells (1 mm of water) fails
-    /// its first stage at 1e-4 λ (asserted, with the restart switched off) and converges
+    /// its first stage at 1e-4 λ (asserted by solving that stage alone) and converges
     /// with it, its first converged stage at 1e-3 λ; the film it reaches carries the load
     /// (the converged load balance, to the 1e-9 tolerance).
     #[test]
     fn continuation_restarts_a_failed_first_stage() {
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            25,
-            65.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = smooth_film_65mph(25);
         let r = vec![0.0; t.len()];
         let settings = SteadySettings::default();
         let mut dry = Patterns::default();
