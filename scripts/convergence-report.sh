@@ -42,22 +42,27 @@ Richardson extrapolate agrees to six figures.
 
 ## Wet model: steady tire film on a smooth pavement (§3.4.1.1), total drag against grid cells, upwind flux (nominal order 1)
 
-`skid converge wet-smooth-65mph --param numerics.wet.grid --levels 12,24,48,96 --quantity 'wet.total_drag_n[0]' --order 1`
+`skid converge wet-smooth-65mph --param numerics.wet.grid --levels 25,50,100,200 --quantity 'wet.total_drag_n[0]' --order 1`
 
 ```
 MD
-  "$skid" converge wet-smooth-65mph --param numerics.wet.grid --levels 12,24,48,96 \
+  "$skid" converge wet-smooth-65mph --param numerics.wet.grid --levels 25,50,100,200 \
     --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge --quiet 2>&1
   cat <<'MD'
 ```
 
-**Not in the asymptotic range.** With the linear-gap face conductance (the default since
-session 13) the film lifts the tire at every level — 4450 / 4632 / 4685 / 4687 N of the
-4850 N load at 12 / 24 / 48 / 96 cells — and the drag falls from 12 to 48 cells, then moves by
-0.8 % to 96: the differences change sign, so no observed order is claimed (`skid converge`
-reports none for an oscillating ladder). With the arithmetic face (until session 12) the
-same ladder rested on the h_min floor at ≈ 44 N and the film lifted the tire only at 200
-cells (docs/models/wet.md, "Face conductance").
+**Not in the asymptotic range.** The dissertation's grid values (25 since session 14, when the
+λ continuation learned to restart a failed first stage). With the linear-gap face conductance
+(the default since session 13) the film lifts the tire at every level — 4641 / 4688 / 4686 /
+4676 N of the 4850 N load at 25 / 50 / 100 / 200 cells — and the drag falls from 25 to 100
+cells, then rises by 1.4 % to 200: the differences change sign, so no observed order is claimed
+(`skid converge` reports none for an oscillating ladder). The remaining solid contact
+(162–174 N from 50 cells) is a strip along the lateral edges of the bed's spreading length
+ℓ = 1.7 mm, resolved once Δy ≲ ℓ (from ≈ 50 cells; docs/models/wet.md, "Session 14: the
+contact is a lateral edge strip"); on 12 / 24 / 48 / 96 cells (this report until session 13)
+the drag was 14.57 / 12.18 / 10.84 / 10.93 N. With the arithmetic face (until session 12) the
+film rested on the h_min floor at ≈ 44 N and lifted the tire only at 200 cells
+(docs/models/wet.md, "Face conductance").
 
 ## Wet model: rough transient on the field pavement (`lwst-wet-field`, the default scene), total drag at 30 mph against grid cells (nominal order 1)
 
