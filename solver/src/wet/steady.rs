@@ -29,6 +29,9 @@ pub struct SteadySettings {
     /// Steps the pseudo-transient march may take, failed ones included (default
     /// [`PSEUDO_TRANSIENT_STEPS`]).
     pub pseudo_transient_steps: usize,
+    /// Restarts of the λ continuation one rung higher when its first stage fails (default
+    /// [`FIRST_STAGE_RETRIES`]; 0 = fail with the first stage).
+    pub first_stage_retries: usize,
 }
 
 impl Default for SteadySettings {
@@ -42,6 +45,7 @@ impl Default for SteadySettings {
             continuation_factor: 10.0,
             pseudo_transient: true,
             pseudo_transient_steps: PSEUDO_TRANSIENT_STEPS,
+            first_stage_retries: FIRST_STAGE_RETRIES,
         }
     }
 }
@@ -290,8 +294,8 @@ fn continuation(
             }
             Err(e) if stages.is_empty() => {
                 // the first stage from the dry contact failed: start one rung higher (at
-                // most FIRST_STAGE_RETRIES times, never beyond the target)
-                if first_retries == FIRST_STAGE_RETRIES || lambda >= t.lambda {
+                // most `first_stage_retries` times, never beyond the target)
+                if first_retries == settings.first_stage_retries || lambda >= t.lambda {
                     return Err(e);
                 }
                 first_retries += 1;
@@ -332,7 +336,7 @@ fn continuation(
     ))
 }
 
-/// How many times the λ continuation may restart one rung (× `continuation_factor`) higher
+/// Default of [`SteadySettings::first_stage_retries`]: how many times the λ continuation may restart one rung (× `continuation_factor`) higher
 /// when its first stage, the film switched on over the dry contact at
 /// `continuation_start` × λ, does not converge (skid's choice, session 14: the smooth 65 mph
 /// film at 25 cells failed at 1e-4 λ and converges from 1e-3 λ — and from 1e-5 and 1e-2 λ; 12,
@@ -612,7 +616,7 @@ mod tests {
 
     /// The λ continuation restarts one rung higher when its first stage fails
     /// ([`FIRST_STAGE_RETRIES`]): the smooth 65 mph film on 25 cells (1 mm of water) fails
-    /// its first stage at 1e-4 λ (asserted by solving that stage alone) and converges
+    /// its first stage at 1e-4 λ (asserted: without restarts the continuation fails there) and converges
     /// with it, its first converged stage at 1e-3 λ; the film it reaches carries the load
     /// (the converged load balance, to the 1e-9 tolerance).
     #[test]
@@ -620,31 +624,22 @@ mod tests {
         let t = smooth_film_65mph(25);
         let r = vec![0.0; t.len()];
         let settings = SteadySettings::default();
-        let mut dry = Patterns::default();
-        let start = FilmState::winkler_contact(&t, &r);
-        let dry_sys = System {
-            film_on: false,
-            ..System::steady(&t, &r)
+        let without = SteadySettings {
+            first_stage_retries: 0,
+            ..settings
         };
-        let (dry_state, _) =
-            solve(&dry_sys, &start, &settings.newton, &mut dry.dry, "dry", 0).expect("dry contact");
-        let first = System {
-            lambda: t.lambda * settings.continuation_start,
-            smoothing: STAGE_SMOOTHING,
-            ..System::steady(&t, &r)
-        };
-        assert!(
-            solve(
-                &first,
-                &dry_state.transported(&t, &r),
-                &settings.newton,
-                &mut None,
-                "steady",
-                0
-            )
-            .is_err(),
-            "the first stage converged: the restart is not exercised"
-        );
+        match continuation(&t, &r, &without, &mut Patterns::default()) {
+            Err(WetError::NotConverged { lambda, .. }) => assert!(
+                (lambda / (t.lambda * settings.continuation_start) - 1.0).abs() < 1e-12,
+                "failed at {lambda:e}, not at the first stage"
+            ),
+            other => {
+                panic!(
+                    "the first stage did not fail: the restart is not exercised ({:?})",
+                    other.map(|_| "converged")
+                )
+            }
+        }
         let (s, rep) = continuation(&t, &r, &settings, &mut Patterns::default()).unwrap();
         let first_lambda = rep.stages[0].0 / t.lambda;
         assert!(
