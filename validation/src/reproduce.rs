@@ -441,7 +441,7 @@ fn fig_wet_drag(
         table: t,
         svg,
         agreement,
-        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the steady smooth film's drag varies ±2 % over 24–96 cells without an asymptotic order yet (docs/reports/convergence.md); the rough transient's grid and time-step ladders are Figs. 3.13a/b"),
+        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the steady smooth film's drag ladder over 25–200 cells (12.34 → 11.10 N) has no asymptotic order (docs/reports/convergence.md); the rough transient's grid and time-step ladders are Figs. 3.13a/b"),
     })
 }
 
@@ -925,7 +925,7 @@ fn fig_pressure_field(f: &SmoothFilm, transient: bool) -> Produced {
             }
         },
         error: format!(
-            "Newton tolerance {:.0e} on the scaled residual ({}); the steady film's grid ladder, 12–96 cells: docs/reports/convergence.md",
+            "Newton tolerance {:.0e} on the scaled residual ({}); the steady film's grid ladder, 25–200 cells: docs/reports/convergence.md",
             if transient { crate::wet_tire::TRANSIENT_TOLERANCE_FACTOR * f.tolerance } else { f.tolerance },
             if transient { format!("{} steps over a smooth pavement", f.steps) } else { "steady".into() }
         ),
