@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-roughness
 tool_version: 0.1.0
-commit: e7f9bc617ed3895aaa037fce14efeb5e9b550801
+commit: 4108540e4ef8d174803f237e1274e00324211d40
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-roughness
 seed: 314

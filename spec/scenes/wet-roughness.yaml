@@ -3,9 +3,9 @@
 # 45 mph, 25 psi, 80 mm contact width, 4850 N and 1 mm of standing water. Pavement and tire
 # as wet-water-depth (docs/models/wet.md). The five sweep values are skid's choice (the
 # dissertation gives the range only). It reports that the drag rises with the roughness
-# (§3.6.5); wet.csv and `skid reproduce` record whether skid's model shows it. Roughness
-# far above h_min is where the rough transient does not converge yet (issue #5): those
-# points are rows with converged = false and their typed error in summary.json.
+# (§3.6.5); wet.csv and `skid reproduce` record whether skid's model shows it. A point whose
+# transient does not converge is a row with converged = false and its typed error in
+# summary.json (until session 15 the 3 mm point at ci and the 2-3 mm points at full).
 schema: 1
 name: wet-roughness
 title: "Drag against average roughness height, 0.1-3 mm at 45 mph (dissertation §3.6.5, Fig. 3.18)"
@@ -35,10 +35,16 @@ analyses: [wet]
 # linear-gap face of session 13, 4 % from 24 to 40 cells; 25/32/40/50/64 cells with three domain
 # crossings of steps: 8.83/9.00/9.18/9.47/9.80 N, Fig. 3.13a at full; docs/reports/convergence.md). ci keeps 16 × 16 and
 # 24 steps. The full level allows 150 Newton iterations per solve instead of 60 (session 14): the
-# 1 mm point then converges (17.26 N; session 13), 2 and 3 mm still fail at transient step 1,
-# each after ≈ 2.5 min instead of ≈ 45 s (docs/models/wet.md).
+# 1 mm point then converges (17.26 N; session 13). Both levels allow 4 levels of time-step
+# halving instead of 1 (session 15, docs/models/wet.md "Time-step halving"): at ci the 3 mm
+# point then converges, at full the 2 mm point (33 min; its steps halve down to a quarter
+# step) and the 3 mm point (57 min; one step needs all 4 levels), which failed at transient
+# step 1 with one level; the scene at full should take about an hour on 2 cores (estimated
+# from the point times; the whole scene was not timed). The 0.1-1 mm
+# points never need a second level and are unchanged. At 2-3 mm on 40 cells the pressure drag
+# is not grid-converged (3 mm: total -4.0 N at full, +29.2 N at ci; docs/models/wet.md).
 numerics:
-  wet: { grid: { full: 40 }, steps: { full: 120 }, max_iterations: { full: 150 } }
+  wet: { grid: { full: 40 }, steps: { full: 120 }, max_iterations: { full: 150 }, max_halvings: 4 }
 sweep:
   path: pavement.rms
   values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]

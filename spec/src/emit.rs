@@ -319,6 +319,10 @@ fn wet_value(sc: &Scene) -> Value {
             "max_iterations",
             Value::Number((w.max_iterations as u64).into()),
         )
+        .put(
+            "max_halvings",
+            Value::Number((w.max_halvings as u64).into()),
+        )
         .opt(
             "snapshot_step",
             w.snapshot_step.map(|k| Value::Number((k as u64).into())),

@@ -131,6 +131,9 @@ pub struct WetNumerics {
     pub tolerance: f64,
     /// Tire: Newton iterations allowed per solve.
     pub max_iterations: usize,
+    /// Tire: levels of time-step halving a transient step may take when it does not
+    /// converge otherwise.
+    pub max_halvings: usize,
     /// Tire: the transient step whose film `wet_field.csv` and the field plots show (0 = the
     /// steady start); `None` = the last step.
     pub snapshot_step: Option<usize>,
@@ -309,6 +312,11 @@ fn resolve_wet_numerics(
             per_level(w.max_iterations, level),
             "numerics.wet.max_iterations",
             60,
+        )?,
+        max_halvings: int_field(
+            per_level(w.max_halvings, level),
+            "numerics.wet.max_halvings",
+            1,
         )?,
     })
 }

@@ -151,6 +151,7 @@ pub struct RawWetNumerics {
     pub inlet_length: Option<RawQuantity>,
     pub tolerance: Option<RawQuantity>,
     pub max_iterations: Option<PerLevel>,
+    pub max_halvings: Option<PerLevel>,
     pub snapshot_step: Option<PerLevel>,
 }
 

@@ -159,7 +159,7 @@ pub fn settings(scene: &Scene, nx: usize, steps: usize) -> (SteadySettings, Tran
             tolerance: TRANSIENT_TOLERANCE_FACTOR * tolerance,
             max_iterations: scene.numerics.wet.max_iterations,
         },
-        max_halvings: 1,
+        max_halvings: scene.numerics.wet.max_halvings,
         snapshot_step: scene.numerics.wet.snapshot_step,
     };
     (steady, transient)

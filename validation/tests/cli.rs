@@ -1243,8 +1243,11 @@ fn a_directory_does_not_shadow_a_canonical_scene() {
 /// the residual history (one entry per Newton iteration plus the start, all finite, the
 /// last equal to the reported residual) beside the one-line message (issue #5: "a typed
 /// error with the residual history"). The 3 mm rms point of `wet-roughness` at `ci` fails
-/// its first transient steps (docs/models/wet.md); the scene's `numerics.wet.max_iterations`
-/// (25 here) is the failing solve's budget, and `skid run` warns on stderr.
+/// its first transient steps with one level of time-step halving (the default; the scene's
+/// own 4 levels carry it since session 15, and its golden row is converged — so the pair
+/// also shows that `numerics.wet.max_halvings` reaches the solver); the scene's
+/// `numerics.wet.max_iterations` (25 here) is the failing solve's budget, and `skid run`
+/// warns on stderr.
 #[test]
 fn failed_wet_point_reports_its_history() {
     let dir = tempfile::tempdir().unwrap();
@@ -1254,14 +1257,17 @@ fn failed_wet_point_reports_its_history() {
             "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
             "values: [3 mm]",
         )
-        .replace("max_iterations: { full: 150 } }", "max_iterations: 25 }");
+        .replace(
+            "max_iterations: { full: 150 }, max_halvings: 4 }",
+            "max_iterations: 25, max_halvings: 1 }",
+        );
     assert_eq!(
         one.matches("[3 mm]").count(),
         1,
         "the scene's sweep line changed"
     );
     assert!(
-        one.contains("max_iterations: 25"),
+        one.contains("max_iterations: 25, max_halvings: 1"),
         "the scene's numerics line changed"
     );
     std::fs::write(dir.path().join("s.yaml"), one).unwrap();
@@ -1308,6 +1314,25 @@ fn failed_wet_point_reports_its_history() {
             "non-finite cell {c}"
         );
     }
+    // the same point with the scene's own 4 halving levels (and budget) converges, and its
+    // halved steps keep the water account: the run's inflow − outflow equals the change of
+    // the water held to the issue's 0.1 % (the half steps' fluxes are summed over ΔT/2 each)
+    let halved = scene.replace(
+        "values: [0.1 mm, 0.5 mm, 1 mm, 2 mm, 3 mm]",
+        "values: [3 mm]",
+    );
+    std::fs::write(dir.path().join("h.yaml"), halved).unwrap();
+    let o = run_in(
+        dir.path(),
+        &["run", "h.yaml", "--level", "ci", "--out", "h", "--quiet"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.path().join("h/wet-roughness/wet.csv")).unwrap();
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    let cell = |name: &str| row[header.iter().position(|h| *h == name).unwrap()];
+    assert_eq!(cell("converged"), "true");
+    let balance: f64 = cell("mass_balance_error").parse().unwrap();
+    assert!(balance < 1e-3, "water balance {balance:e}");
 }
 
 /// `numerics.wet.snapshot_step` picks the time of the film output (issue #5: "pressure-field
