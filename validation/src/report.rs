@@ -469,6 +469,8 @@ fn point_analyses(set_point: &skid_spec::Scene, r: &PointResult) -> Map<String, 
                     "errors": w.iter().map(|p| p.error.as_ref().map(|e| e.to_string())).collect::<Vec<_>>(),
                     "failures": w.iter().map(|p| p.error.as_ref().map(wet_failure)).collect::<Vec<_>>(),
                     "field_step": w.iter().map(|p| p.field.as_ref().map(|f| f.step)).collect::<Vec<_>>(),
+                    "halved_steps": w.iter().map(|p| p.halving.map(|h| h.0)).collect::<Vec<_>>(),
+                    "deepest_halving": w.iter().map(|p| p.halving.map(|h| h.1)).collect::<Vec<_>>(),
                 })
             }),
             Analysis::Wet => r.film.as_ref().map(|f| {

@@ -40,6 +40,9 @@ pub struct WetPoint {
     /// rms of the pavement heights as the film grid sees them (m; `resolved_roughness_mm`):
     /// the strip's, after `numerics.wet.pavement_sampling`; 0 for a smooth film.
     pub resolved_roughness: f64,
+    /// A converged transient's time-step halving: the steps halved at least once and the
+    /// deepest level any step took (`numerics.wet.max_halvings`; `summary.json`).
+    pub halving: Option<(usize, usize)>,
 }
 
 /// Nodal film at one instant (SI units).
@@ -180,6 +183,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
             let cells = (t.grid.nx, t.grid.ny);
             let transient_run = w.steps > 0 && w.roughness;
             let mut resolved = 0.0;
+            let mut halving = None;
             let (steady_settings, settings) = settings(scene, t.grid.nx, w.steps);
             let outcome = if transient_run {
                 let sampling = if w.pavement_sampling == "cell_average" {
@@ -190,6 +194,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                 let strip = Strip::from_surface_with(surface, &t, w.steps, sampling)?;
                 resolved = strip_rms(&strip) * t.scales.gap();
                 transient(&t, &strip, &settings).map(|run| {
+                    halving = Some((run.halved_steps, run.deepest_halving));
                     let m = run.averaged.mean;
                     let se = run.averaged.std_error;
                     (
@@ -239,6 +244,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     steps: if transient_run { w.steps } else { 0 },
                     mass_error: Some(mass),
                     resolved_roughness: resolved,
+                    halving,
                 },
                 Err(e) => WetPoint {
                     speed,
@@ -251,6 +257,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     steps: if transient_run { w.steps } else { 0 },
                     mass_error: None,
                     resolved_roughness: resolved,
+                    halving: None,
                 },
             })
         })

@@ -1333,6 +1333,19 @@ fn failed_wet_point_reports_its_history() {
     assert_eq!(cell("converged"), "true");
     let balance: f64 = cell("mass_balance_error").parse().unwrap();
     assert!(balance < 1e-3, "water balance {balance:e}");
+    // summary.json says how the time step was refined: with one level the point failed,
+    // so some step needed a second level, and none may go beyond the scene's four
+    let s = summary(&dir.path().join("h"), "wet-roughness");
+    let wet = &s["points"][0]["wet"];
+    let deepest = wet["deepest_halving"][0]
+        .as_u64()
+        .expect("a converged transient");
+    let halved = wet["halved_steps"][0].as_u64().unwrap();
+    assert!((2..=4).contains(&deepest), "deepest halving {deepest}");
+    assert!((1..=24).contains(&halved), "halved steps {halved}");
+    // the failed point has no halving record
+    let f = summary(&dir.path().join("o"), "wet-roughness");
+    assert!(f["points"][0]["wet"]["deepest_halving"][0].is_null());
 }
 
 /// `numerics.wet.snapshot_step` picks the time of the film output (issue #5: "pressure-field

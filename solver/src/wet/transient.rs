@@ -70,6 +70,10 @@ pub struct TransientRun {
     pub iterations: Vec<usize>,
     /// Steps that needed a fallback (the plain retry, the smoothing ladder or halving).
     pub substepped: usize,
+    /// Steps that were halved at least once (their time discretisation is finer).
+    pub halved_steps: usize,
+    /// The deepest halving any step took (0: none; k: a step of 2^-k of ΔT).
+    pub deepest_halving: usize,
     pub final_state: FilmState,
     /// The pavement under the nodes at the last step.
     pub final_roughness: Vec<f64>,
@@ -136,6 +140,8 @@ struct Stepped {
     fallback: bool,
     mass_error: f64,
     water: WaterAccount,
+    /// Halving levels this step took (0: solved whole).
+    halvings: usize,
 }
 
 /// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`: first
@@ -184,6 +190,7 @@ fn step(
             state: s,
             iterations,
             fallback,
+            halvings: depth,
         }
     };
     let first = match solve(&sys, &lifted, &settings.newton, pattern, "transient", n) {
@@ -257,6 +264,7 @@ fn step(
         fallback: true,
         mass_error: first_half.mass_error.max(second_half.mass_error),
         water: first_half.water.add(second_half.water),
+        halvings: first_half.halvings.max(second_half.halvings),
         state: second_half.state,
     })
 }
@@ -389,6 +397,7 @@ pub fn transient(
     let mut history = vec![tire_forces(t, &state, &r0)];
     let mut iterations = vec![rep.iterations];
     let mut substepped = 0;
+    let (mut halved_steps, mut deepest_halving) = (0, 0);
     let dt = 0.5 * t.grid.dx();
     let keep = |n: usize, state: &FilmState, r: &[f64]| {
         (settings.snapshot_step == Some(n)).then(|| Snapshot {
@@ -414,6 +423,8 @@ pub fn transient(
             0,
         )?;
         substepped += usize::from(stepped.fallback);
+        halved_steps += usize::from(stepped.halvings > 0);
+        deepest_halving = deepest_halving.max(stepped.halvings);
         mass_error = mass_error.max(stepped.mass_error);
         water = water.add(stepped.water);
         state = stepped.state;
@@ -433,6 +444,8 @@ pub fn transient(
         history,
         iterations,
         substepped,
+        halved_steps,
+        deepest_halving,
         final_state: state,
         final_roughness: r_old,
         snapshot,
