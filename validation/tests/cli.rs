@@ -1333,8 +1333,9 @@ fn failed_wet_point_reports_its_history() {
     assert_eq!(cell("converged"), "true");
     let balance: f64 = cell("mass_balance_error").parse().unwrap();
     assert!(balance < 1e-3, "water balance {balance:e}");
-    // summary.json says how the time step was refined: with one level the point failed,
-    // so some step needed a second level, and none may go beyond the scene's four
+    // summary.json says how the time step was refined: with one level and the same budget
+    // of 60 the point failed (its golden row until session 15), so some step needed a
+    // second level, and none may go beyond the scene's four
     let s = summary(&dir.path().join("h"), "wet-roughness");
     let wet = &s["points"][0]["wet"];
     let deepest = wet["deepest_halving"][0]
