@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-roughness
 tool_version: 0.1.0
-commit: 4108540e4ef8d174803f237e1274e00324211d40
+commit: 0ebe511272df2bba1a250b163cbbb88ea7bbaee9
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-roughness
 seed: 314

@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-width
 tool_version: 0.1.0
-commit: e7f9bc617ed3895aaa037fce14efeb5e9b550801
+commit: 0ebe511272df2bba1a250b163cbbb88ea7bbaee9
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-width
 seed: 314

@@ -168,6 +168,24 @@ pub fn tire_film(cells: usize, speed: f64, depth: f64) -> crate::wet::TireFilmPa
     tire_film_inflated(cells, speed, depth, 25.0 * crate::units::PSI)
 }
 
+/// Power balance of the steady smooth film of [`tire_film`] at 65 mph over 1 mm of water on
+/// `cells × cells` cells (default steady settings): the unit test and the registered check
+/// `wet.tire.power_balance_refinement` of its refinement.
+pub fn smooth_power_balance(
+    cells: usize,
+) -> Result<crate::wet::transient::EnergyBalance, crate::wet::WetError> {
+    use crate::wet::forces::{film_energy, tire_forces};
+    use crate::wet::steady::{steady, Patterns, SteadySettings};
+    let t = crate::wet::TireFilm::new(&tire_film(cells, 65.0 * crate::units::MPH, 1e-3))?;
+    let r = vec![0.0; t.len()];
+    let (s, _) = steady(&t, &r, &SteadySettings::default(), &mut Patterns::default())?;
+    Ok(crate::wet::transient::EnergyBalance::steady(
+        &tire_forces(&t, &s, &r),
+        &film_energy(&t, &s, &r),
+        t.params.speed,
+    ))
+}
+
 /// [`tire_film`] at another inflation pressure (Pa): the patch length W/(p·B) and the
 /// spring bed (eqs. 3.12/3.14) follow it.
 pub fn tire_film_inflated(

@@ -347,6 +347,7 @@ fn fig_wet_drag(
             "pressure_drag_n",
             "total_drag_n",
             "total_drag_se_n",
+            "contact_form_drag_n",
             "converged",
         ],
     );
@@ -388,6 +389,7 @@ fn fig_wet_drag(
                 cell(f.map(|f| f.pressure_drag)),
                 cell(f.map(|f| f.total_drag())),
                 cell(w.drag_std_error),
+                cell(f.map(|f| f.contact_form_drag)),
                 crate::table::Cell::Bool(w.error.is_none()),
             ]);
         }

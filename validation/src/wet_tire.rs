@@ -8,9 +8,11 @@
 use rayon::prelude::*;
 use skid_solver::surface::Surface;
 use skid_solver::wet::coupled::{mass_balance, FilmState, NewtonSettings, System};
-use skid_solver::wet::forces::{tire_forces, TireForces};
+use skid_solver::wet::forces::{film_energy, tire_forces, TireForces};
 use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
-use skid_solver::wet::transient::{transient, PavementSampling, Strip, TransientSettings};
+use skid_solver::wet::transient::{
+    transient, EnergyBalance, PavementSampling, Strip, TransientSettings,
+};
 use skid_solver::wet::{
     FaceConductance, FluxScheme, SpringBed, TireFilm, TireFilmParams, WetError,
 };
@@ -43,6 +45,9 @@ pub struct WetPoint {
     /// A converged transient's time-step halving: the steps halved at least once and the
     /// deepest level any step took (`numerics.wet.max_halvings`; `summary.json`).
     pub halving: Option<(usize, usize)>,
+    /// Power balance of the converged film (`dissipation_w`, `energy_balance_error`; a
+    /// transient's over its averaged steps).
+    pub energy: Option<EnergyBalance>,
 }
 
 /// Nodal film at one instant (SI units).
@@ -184,6 +189,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
             let transient_run = w.steps > 0 && w.roughness;
             let mut resolved = 0.0;
             let mut halving = None;
+            let mut energy = None;
             let (steady_settings, settings) = settings(scene, t.grid.nx, w.steps);
             let outcome = if transient_run {
                 let sampling = if w.pavement_sampling == "cell_average" {
@@ -195,6 +201,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                 resolved = strip_rms(&strip) * t.scales.gap();
                 transient(&t, &strip, &settings).map(|run| {
                     halving = Some((run.halved_steps, run.deepest_halving));
+                    energy = Some(run.energy);
                     let m = run.averaged.mean;
                     let se = run.averaged.std_error;
                     (
@@ -223,8 +230,10 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
             } else {
                 let r = vec![0.0; t.len()];
                 steady(&t, &r, &steady_settings, &mut Patterns::default()).map(|(s, rep)| {
+                    let f = tire_forces(&t, &s, &r);
+                    energy = Some(EnergyBalance::steady(&f, &film_energy(&t, &s, &r), speed));
                     (
-                        tire_forces(&t, &s, &r),
+                        f,
                         None,
                         rep.iterations,
                         field(&t, 0, &s, &r, &s.pressure),
@@ -245,6 +254,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     mass_error: Some(mass),
                     resolved_roughness: resolved,
                     halving,
+                    energy,
                 },
                 Err(e) => WetPoint {
                     speed,
@@ -258,6 +268,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     mass_error: None,
                     resolved_roughness: resolved,
                     halving: None,
+                    energy: None,
                 },
             })
         })
@@ -324,6 +335,9 @@ pub fn tables(
         "steps",
         "mass_balance_error",
         "resolved_roughness_mm",
+        "contact_form_drag_n",
+        "dissipation_w",
+        "energy_balance_error",
     ]);
     if hysteresis.is_some() {
         columns.push("contact_friction_n");
@@ -370,6 +384,10 @@ pub fn tables(
             p.steps.into(),
             p.mass_error.map_or(Cell::Missing, Cell::Num),
             (p.resolved_roughness * 1e3).into(),
+            num(&|f| f.contact_form_drag),
+            p.energy.map_or(Cell::Missing, |e| e.dissipation.into()),
+            p.energy
+                .map_or(Cell::Missing, |e| e.relative_error().into()),
         ];
         if let Some(mu) = hysteresis {
             row.push(num(&|f| f.contact_load * mu[k]));

@@ -100,13 +100,27 @@ pub struct TireForces {
     pub viscous_drag: f64,
     /// −∫p ∂z_t/∂x dA on the deformed tire surface $z_t = h_0 + s + w$.
     pub pressure_drag: f64,
+    /// −∫c ∂z_t/∂x dA: the horizontal component of the frictionless solid contact's normal
+    /// force on the tire (skid's addition, session 16: the dissertation's film carries the
+    /// whole load, eq. 3.21 has no contact term). Where the tire touches inclined pavement the
+    /// contact takes part of the horizontal load the film would pass on: the film's pressure
+    /// drag and this term trade against each other at the asperity scale, and only their sum
+    /// enters the power balance ([`super::transient::EnergyBalance`]).
+    pub contact_form_drag: f64,
     /// Smallest film gap over the domain (m).
     pub min_film: f64,
 }
 
 impl TireForces {
+    /// Viscous + pressure drag: the film's drag (eq. 3.21), `total_drag_n`.
     pub fn total_drag(&self) -> f64 {
         self.viscous_drag + self.pressure_drag
+    }
+
+    /// The whole horizontal force of film and solid contact on the tire: the film's drag and
+    /// the contact form drag (the power balance's input over V).
+    pub fn horizontal_force(&self) -> f64 {
+        self.total_drag() + self.contact_form_drag
     }
 }
 
@@ -133,6 +147,7 @@ pub fn tire_forces(
         contact_load: 0.0,
         viscous_drag: 0.0,
         pressure_drag: 0.0,
+        contact_form_drag: 0.0,
         min_film: f64::INFINITY,
     };
     for k in 0..t.len() {
@@ -144,9 +159,79 @@ pub fn tire_forces(
         let couette = t.shear_factor(h[k]) * sc.eta * v / hh;
         f.viscous_drag += w * (theta * couette - 0.5 * hh * sc.p_h / sc.a * dpdx[k]);
         f.pressure_drag -= w * pp * (sc.a / sc.r) * dzdx[k];
+        f.contact_form_drag -= w * sc.p_h * s.contact[k] * (sc.a / sc.r) * dzdx[k];
         f.min_film = f.min_film.min(hh);
     }
     f
+}
+
+/// Energy terms of a tire film state, for the power balance of a run
+/// ([`super::transient::EnergyBalance`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilmEnergy {
+    /// Viscous dissipation of the film (W), the Couette and Poiseuille parts of
+    /// $\int\!\!\int \eta\,(\partial_z u)^2\,dz\,dA$ (their cross term integrates to zero
+    /// over the gap): $\int \theta\,C_f\,\eta V^2/h\,dA$ on the filled fraction θ, plus
+    /// $\sum_f \frac{\bar h_f^3}{12\eta}\big(\frac{\Delta p}{\Delta}\big)^2 \Delta x\,\Delta y$
+    /// over the grid's faces with the scheme's own face conductance ($\bar h_f^3 = \varepsilon_f\lambda$ in
+    /// dimensional units, a turbulent film's 12/k included) — the discrete
+    /// $\int h^3|\nabla p|^2/12\eta\,dA$ that summation by parts of the scheme's diffusion term
+    /// gives (a node-centred gradient would weight the one-cell pressure rise at the inlet
+    /// with the gap of the wrong side of the face).
+    pub dissipation: f64,
+    /// Elastic energy of the spring bed (J): $\tfrac12\int (p + c)\,w\,dA$ (the bed in
+    /// equilibrium with the film and contact pressures).
+    pub stored: f64,
+    /// Rigid approach h0 (m).
+    pub approach: f64,
+}
+
+/// [`FilmEnergy`] of a tire film state over the pavement `roughness` (dimensionless).
+pub fn film_energy(
+    t: &super::tire::TireFilm,
+    s: &super::coupled::FilmState,
+    roughness: &[f64],
+) -> FilmEnergy {
+    let sc = &t.scales;
+    let g = &t.grid;
+    let (nxn, nyn) = g.shape();
+    let h = s.gap(t, roughness);
+    let (a2, gap, v) = (sc.a * sc.a, sc.gap(), t.params.speed);
+    let mut e = FilmEnergy {
+        dissipation: 0.0,
+        stored: 0.0,
+        approach: s.approach * gap,
+    };
+    for (k, &hk) in h.iter().enumerate() {
+        let w = t.area[k] * a2;
+        let theta = (1.0 - s.cavity[k]).clamp(0.0, 1.0);
+        e.dissipation += w * theta * t.shear_factor(hk) * sc.eta * v * v / (gap * hk);
+        e.stored += 0.5 * w * sc.p_h * (s.pressure[k] + s.contact[k]) * gap * s.deflection[k];
+    }
+    // Poiseuille part, face by face: h̄³/(12η) (Δp/Δ)² Δx Δy with Δ the face's node spacing
+    let (dx, dy) = (g.dx() * sc.a, g.dy() * sc.a);
+    let face = |k: usize, nb: usize, along: bool, d: f64| -> f64 {
+        let (c1, c2) = (
+            t.conductance(h[k], t.lambda, along),
+            t.conductance(h[nb], t.lambda, along),
+        );
+        let eps = t.params.face_conductance.face(h[k], c1, h[nb], c2).0;
+        let h3 = eps * t.lambda * gap.powi(3);
+        let dp = sc.p_h * (s.pressure[nb] - s.pressure[k]) / d;
+        h3 / (12.0 * sc.eta) * dp * dp * dx * dy
+    };
+    for j in 0..nyn {
+        for i in 0..nxn {
+            let k = j * nxn + i;
+            if i + 1 < nxn {
+                e.dissipation += face(k, k + 1, true, dx);
+            }
+            if j + 1 < nyn {
+                e.dissipation += face(k, k + nxn, false, dy);
+            }
+        }
+    }
+    e
 }
 
 /// Inertial drag of displacing the standing water ahead of the tire (issue #5, beyond the

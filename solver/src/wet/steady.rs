@@ -1018,4 +1018,29 @@ mod tests {
             "the comparison does not resolve a smoothing of 1e-6: {smoothed:e} vs {production:e}"
         );
     }
+
+    /// Power balance of the steady smooth film (no storage): the pavement's power
+    /// V·(viscous + pressure + contact form drag) equals the film's dissipation Φ
+    /// ([`crate::wet::forces::FilmEnergy`]) — an identity of the continuum Reynolds equation
+    /// (multiply by p, integrate by parts, p = 0 on the boundary) that the discrete scheme
+    /// meets to its truncation error. The smooth 65 mph film on 12/24/48 cells: the relative
+    /// mismatch must fall at every refinement and at least halve from 24 to 48 cells, the rate
+    /// of the first-order upwind wedge (measured: 0.505/0.325/0.118, and 0.035 at 96 cells —
+    /// the drag moves 1 % from 48 to 96 cells, Φ/V 8 %: the mismatch is mostly Φ's, whose
+    /// face sums weight the one-cell pressure rise at the inlet).
+    #[test]
+    fn steady_power_balance_closes_under_refinement() {
+        let mismatch: Vec<f64> = [12, 24, 48]
+            .iter()
+            .map(|&cells| {
+                let e = crate::test_problems::smooth_power_balance(cells).unwrap();
+                assert!(e.input > 0.0 && e.dissipation > 0.0, "{e:?}");
+                e.relative_error()
+            })
+            .collect();
+        assert!(
+            mismatch[1] < mismatch[0] && mismatch[2] < 0.5 * mismatch[1],
+            "power-balance mismatch {mismatch:?}"
+        );
+    }
 }

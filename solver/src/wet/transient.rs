@@ -10,7 +10,7 @@ use super::coupled::{
     System, Transient, FB_SMOOTHING,
 };
 use super::error::WetError;
-use super::forces::{tire_forces, TireForces};
+use super::forces::{film_energy, tire_forces, FilmEnergy, TireForces};
 use super::steady::{steady, Patterns, SteadySettings};
 use super::tire::TireFilm;
 
@@ -87,12 +87,78 @@ pub struct TransientRun {
     /// accepted solve (the steady start and every step or half step), from
     /// [`mass_balance`].
     pub mass_error: f64,
+    /// Power balance over the averaged steps ([`EnergyBalance`]).
+    pub energy: EnergyBalance,
     /// The run's water account: |water supplied − water drained − change of the water held|
     /// over the whole run (steady start to last step), relative to the water supplied —
     /// [`WaterAccount::relative_error`]. Every step's own balance closing does not imply it:
     /// it also needs each step's old flux to be the water its predecessor left (a step
     /// whose old flux came from another state makes water from nowhere).
     pub run_mass_error: f64,
+}
+
+/// Power balance of a run over its averaged steps (skid's check, session 16). The massless
+/// film passes the horizontal force the pavement exerts on it to the tire, so the power the
+/// pavement (speed V) puts in is V·(viscous + pressure drag + contact form drag), the last
+/// the horizontal part of the frictionless solid contact's normal force on the tire. It goes
+/// into the film's viscous dissipation Φ, the spring bed's elastic energy E and the work
+/// of lifting the load F by the rigid approach h0:
+/// $V\,\overline{D} = \overline{\Phi} + (\Delta E + F\,\Delta h_0)/T$ over the window T.
+/// Exact for the continuum equations; the discrete scheme (upwind wedge, backward-Euler
+/// squeeze, node gradients in Φ) closes it to its truncation error.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnergyBalance {
+    /// V × the window's mean total horizontal force on the tire (W).
+    pub input: f64,
+    /// The window's mean film dissipation (W).
+    pub dissipation: f64,
+    /// (ΔE + F Δh0) / T over the window (W).
+    pub storage: f64,
+}
+
+impl EnergyBalance {
+    /// |input − dissipation − storage| relative to the dissipation.
+    pub fn relative_error(&self) -> f64 {
+        (self.input - self.dissipation - self.storage).abs() / self.dissipation.abs()
+    }
+
+    /// The balance of a steady film: nothing is stored (storage 0).
+    pub fn steady(forces: &TireForces, energy: &FilmEnergy, v: f64) -> EnergyBalance {
+        EnergyBalance {
+            input: v * forces.horizontal_force(),
+            dissipation: energy.dissipation,
+            storage: 0.0,
+        }
+    }
+
+    /// The balance of `forces` and `energies` (one per step, index 0 the start) over the
+    /// steps after `from`, each of duration `dt` (s), at speed `v` (m/s) under load `load` (N).
+    pub fn over(
+        forces: &[TireForces],
+        energies: &[FilmEnergy],
+        from: usize,
+        dt: f64,
+        v: f64,
+        load: f64,
+    ) -> EnergyBalance {
+        let n = (forces.len() - 1 - from) as f64;
+        let drag = forces[from + 1..]
+            .iter()
+            .map(TireForces::horizontal_force)
+            .sum::<f64>()
+            / n;
+        let dissipation = energies[from + 1..]
+            .iter()
+            .map(|e| e.dissipation)
+            .sum::<f64>()
+            / n;
+        let (a, b) = (&energies[from], &energies[energies.len() - 1]);
+        EnergyBalance {
+            input: v * drag,
+            dissipation,
+            storage: (b.stored - a.stored + load * (b.approach - a.approach)) / (n * dt),
+        }
+    }
 }
 
 /// The film at one step of a run.
@@ -315,15 +381,16 @@ fn pavement_homotopy(
 
 fn average(history: &[TireForces]) -> Averaged {
     let n = history.len();
-    let pick: [fn(&TireForces) -> f64; 5] = [
+    let pick: [fn(&TireForces) -> f64; 6] = [
         |f| f.lift,
         |f| f.contact_load,
         |f| f.viscous_drag,
         |f| f.pressure_drag,
         |f| f.min_film,
+        |f| f.contact_form_drag,
     ];
-    let mut mean = [0.0; 5];
-    let mut se = [0.0; 5];
+    let mut mean = [0.0; 6];
+    let mut se = [0.0; 6];
     let batches = 10.min(n.max(1));
     for (q, g) in pick.iter().enumerate() {
         let m = history.iter().map(g).sum::<f64>() / n as f64;
@@ -338,12 +405,13 @@ fn average(history: &[TireForces]) -> Averaged {
             se[q] = (var / batches as f64).sqrt();
         }
     }
-    let mk = |v: [f64; 5]| TireForces {
+    let mk = |v: [f64; 6]| TireForces {
         lift: v[0],
         contact_load: v[1],
         viscous_drag: v[2],
         pressure_drag: v[3],
         min_film: v[4],
+        contact_form_drag: v[5],
     };
     Averaged {
         mean: mk(mean),
@@ -395,6 +463,7 @@ pub fn transient(
     let held_start = stored_water(t, &r0, &state);
     let mut water = WaterAccount::default();
     let mut history = vec![tire_forces(t, &state, &r0)];
+    let mut energies = vec![film_energy(t, &state, &r0)];
     let mut iterations = vec![rep.iterations];
     let mut substepped = 0;
     let (mut halved_steps, mut deepest_halving) = (0, 0);
@@ -434,13 +503,23 @@ pub fn transient(
             }
         }
         history.push(tire_forces(t, &state, &r_new));
+        energies.push(film_energy(t, &state, &r_new));
         iterations.push(stepped.iterations);
         snapshot = snapshot.or_else(|| keep(n, &state, &r_new));
         r_old = r_new;
     }
     let run_mass_error = water.relative_error(held_start, stored_water(t, &r_old, &state));
+    let energy = EnergyBalance::over(
+        &history,
+        &energies,
+        settings.average_from,
+        t.scales.time() * dt,
+        t.params.speed,
+        t.params.load,
+    );
     Ok(TransientRun {
         averaged: average(&history[settings.average_from + 1..]),
+        energy,
         history,
         iterations,
         substepped,
@@ -618,6 +697,47 @@ mod tests {
         let strip =
             Strip::from_surface(&crate::test_problems::parametric_pavement(), &t, steps).unwrap();
         (t, strip)
+    }
+
+    /// [`EnergyBalance::over`] on made-up steps: the input is V × the mean horizontal force
+    /// of the steps after the window start (the start-up step excluded), the dissipation their
+    /// mean Φ, and the storage (ΔE + F Δh0)/T between the window's first and last state — so a
+    /// run that stores 1 J and lifts 4850 N by 2 µm over 4 steps of 1 ms puts
+    /// (1 + 0.0097)/0.004 W into storage (to round-off).
+    #[test]
+    fn power_balance_windows_its_steps() {
+        let force = |d: f64| TireForces {
+            lift: 0.0,
+            contact_load: 0.0,
+            viscous_drag: 0.5 * d,
+            pressure_drag: 0.25 * d,
+            contact_form_drag: 0.25 * d,
+            min_film: 1e-4,
+        };
+        let energy = |phi: f64, e: f64, h0: f64| FilmEnergy {
+            dissipation: phi,
+            stored: e,
+            approach: h0,
+        };
+        // step 0: the steady start; step 1: start-up (not averaged); steps 2–5: the window
+        let forces: Vec<_> = [99.0, 99.0, 9.0, 10.0, 11.0, 10.0]
+            .iter()
+            .map(|&d| force(d))
+            .collect();
+        let energies = [
+            energy(1e6, 7.0, 0.0),
+            energy(1e6, 2.0, 1e-6),
+            energy(190.0, 2.5, 1e-6),
+            energy(200.0, 2.2, 2e-6),
+            energy(210.0, 2.9, 2.5e-6),
+            energy(200.0, 3.0, 3e-6),
+        ];
+        let b = EnergyBalance::over(&forces, &energies, 1, 1e-3, 20.0, 4850.0);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+        assert!(close(b.input, 200.0), "{b:?}");
+        assert!(close(b.dissipation, 200.0), "{b:?}");
+        assert!(close(b.storage, (1.0 + 4850.0 * 2e-6) / 4e-3), "{b:?}");
+        assert!(close(b.relative_error(), b.storage / 200.0), "{b:?}");
     }
 
     /// The lift is linear in P, so the lift of the averaged pressure field equals the

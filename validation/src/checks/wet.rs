@@ -201,6 +201,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "wet.pad.finite_width_limit", source: "finite pad → infinite-width load", tolerance: 0.1, justification: "side leakage ~ L/B: deficit at B/L = 8 below 10 %, falling monotonically", measure: finite_width },
         Check { id: "wet.nondim.invariance", source: "eq. 3.9: same groups ⇒ same P", tolerance: 1e-12, justification: "identical dimensionless systems: round-off only", measure: invariance },
         Check { id: "wet.tire.load_balance", source: "§3.4.2 criterion 1 (UL + contact = W) on the steady smooth tire film (§3.4.1.1)", tolerance: 1e-8, justification: "the load row of the converged Newton system (tolerance 1e-8 on it)", measure: tire_load_balance },
+        Check { id: "wet.tire.power_balance_refinement", source: "power balance of the film, V·(viscous + pressure + contact form drag) = ∫θηV²/h + h³|∇p|²/12η dA (Reynolds eq. 3.5 times p, integrated by parts, p = 0 on the boundary), on the steady smooth tire film at 65 mph (§3.4.1.1): the discrete mismatch must fall with the grid", tolerance: 0.5, justification: "mismatch(48 cells)/mismatch(24 cells): the first-order upwind wedge at least halves it per doubling in the asymptotic range (measured 0.118/0.325 = 0.36; 0.035 at 96 cells)", measure: tire_power_balance_refinement },
         Check { id: "wet.tire.complementarity", source: "JFO P ≥ 0, θ ≤ 1, Pϑ = 0 and contact C ≥ 0, (H − H_min)C = 0; Fischer–Burmeister (Fischer 1992), exact (unsmoothed) since session 10", tolerance: 2e-8, justification: "the Newton tolerance 1e-8 on the complementarity rows bounds ab and the negative parts (the retired smoothing μ = 1e-6 left ab = μ² = 1e-12 on top)", measure: tire_complementarity },
         Check { id: "wet.tire.mass_conservation", source: "issue #5: inflow = outflow + storage to 0.1 % (eq. 3.10 in conservation form, JFO); transient tire over the §3.6 pavement", tolerance: 1e-3, justification: "the issue's 0.1 %; a converged step leaves ≤ tolerance × cells × threshold flux ≈ 1e-5 of the inflow (Newton's last quadratic step usually leaves round-off)", measure: tire_mass_conservation },
         Check { id: "wet.tire.water_account", source: "issue #5 (mass conservation, inflow = outflow + storage) over a whole transient run: the backward-Euler storage terms telescope across steps only if each step starts from the water its predecessor left (session 4's half-step bug broke this while every step balanced)", tolerance: 1e-6, justification: "each step leaves ≤ its Newton tolerance (1e-6 of the threshold flux per cell) unbalanced, and 20 steps of 14² cells accumulate ≤ 1e-6 of the supplied water; a broken chain is off by per cents", measure: tire_water_account },
@@ -553,6 +554,17 @@ fn turbulence_mass_conservation() -> Result<f64, String> {
         return Err("the turbulent branch acts nowhere in the film".into());
     }
     Ok(mass_balance(&System::steady(&t, &r), &s).relative_error())
+}
+
+/// Ratio of the steady smooth film's power-balance mismatch at 48 cells to that at 24
+/// (`test_problems::smooth_power_balance`, 65 mph, 1 mm of water).
+fn tire_power_balance_refinement() -> Result<f64, String> {
+    let m = |cells| {
+        skid_solver::test_problems::smooth_power_balance(cells)
+            .map(|e| e.relative_error())
+            .map_err(|e| e.to_string())
+    };
+    Ok(m(48)? / m(24)?)
 }
 
 /// |lift + contact load − W| / W of the steady tire film.
