@@ -628,6 +628,26 @@ fn inertial_drag_column_only_when_asked() {
     assert_eq!(get(&with, "total_drag_n"), get(&plain, "total_drag_n"));
 }
 
+/// `wet.csv`'s power-balance columns agree with the row's own forces: for a steady film
+/// (wet-smooth-65mph, nothing stored) `energy_balance_error` is
+/// |V·(viscous + pressure + contact form drag) − Φ| / Φ with Φ = `dissipation_w`, to the
+/// CSV's round-trip precision (1e-12 relative on a difference of 0.44 Φ: the columns carry
+/// 17 digits); Φ is positive and the contact form drag finite.
+#[test]
+fn power_balance_columns_agree_with_the_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let yaml = skid_spec::scenes::canonical_yaml("wet-smooth-65mph").unwrap();
+    let row = first_wet_row(dir.path(), "as_is", "wet-smooth-65mph", yaml);
+    let get = |c: &str| -> f64 { cell(&row, c).parse().unwrap() };
+    let phi = get("dissipation_w");
+    assert!(phi > 0.0, "dissipation {phi} W");
+    let input = get("speed_m_s")
+        * (get("viscous_drag_n") + get("pressure_drag_n") + get("contact_form_drag_n"));
+    let expected = (input - phi).abs() / phi;
+    let e = get("energy_balance_error");
+    assert!((e / expected - 1.0).abs() < 1e-12, "{e} vs {expected}");
+}
+
 /// The turbulent-film correction (`water.turbulence: {}`, off by default) from a scene: the
 /// resolved scene records Hirs' constants, the film converges, and it carries more of the
 /// load than the laminar film at 65 mph (a larger Poiseuille resistance k_x, k_y ≥ 12 holds
