@@ -42,7 +42,9 @@ analyses: [wet]
 # step 1 with one level; the scene at full should take about an hour on 2 cores (estimated
 # from the point times; the whole scene was not timed). The 0.1-1 mm
 # points never need a second level and are unchanged. At 2-3 mm on 40 cells the pressure drag
-# is not grid-converged (3 mm: total -4.0 N at full, +29.2 N at ci; docs/models/wet.md).
+# is not grid-converged (3 mm: total -4.0 N at full, +29.2 N at ci; docs/models/wet.md). At
+# full the 3 mm point's contact form drag is +14.9 N (the whole horizontal force +10.8 N) and
+# its power balance misses by 0.86 (wet.csv's energy_balance_error; session 16).
 numerics:
   wet: { grid: { full: 40 }, steps: { full: 120 }, max_iterations: { full: 150 }, max_halvings: 4 }
 sweep:

@@ -314,7 +314,9 @@ pub const WET_COLUMNS: &[&str] = &[
 ];
 
 /// `wet.csv`, one row per speed: [`WET_COLUMNS`], then the drag's standard error, the cells,
-/// the time steps and the largest relative water imbalance of the run's solves; with the
+/// the time steps, the largest relative water imbalance of the run's solves, the resolved
+/// roughness, the contact form drag (not in `total_drag_n`), the film's dissipation and the
+/// power balance's relative mismatch (`EnergyBalance`, docs/models/wet.md); with the
 /// hysteresis model's μ_H per speed (`hysteresis`, when the scene ran it), the solid-contact
 /// friction `contact_friction_n` = contact load × μ_H (issue #5: "comes from the hysteresis
 /// model when it is available (contact load × μ_H), reported separately" — not in
