@@ -186,6 +186,56 @@ pub fn smooth_power_balance(
     ))
 }
 
+/// The §3.6 pavement grid of [`parametric_pavement`] (1 m × 0.1 m at 0.5 mm, seed 314) with
+/// `rms` (m) and a Gaussian correlation length `correlation` (m): a pavement whose texture a
+/// fine enough film grid resolves.
+pub fn correlated_pavement(rms: f64, correlation: f64) -> crate::surface::Surface {
+    use crate::surface::{GaussianAmplitude, GaussianParams};
+    crate::surface::generate(&crate::surface::SurfaceParams::Gaussian(GaussianParams {
+        amplitude: GaussianAmplitude::Rms(rms),
+        correlation_length: Some(correlation),
+        grid: crate::surface::Grid {
+            length: 1.0,
+            width: Some(0.1),
+            spacing: 0.5e-3,
+            seed: 314,
+        },
+    }))
+    .expect("a valid grid")
+}
+
+/// Power balance of the rough transient of [`tire_film`] at 45 mph over 1 mm of water on
+/// `cells × cells` cells over [`correlated_pavement`] (1 mm rms, 20 mm correlation length),
+/// 2 × cells steps averaged after one domain crossing, each step to 1e-8 with up to 60
+/// Newton iterations and 4 halvings (the wet-roughness scene's ci settings): the registered
+/// check `wet.tire.rough_power_balance_refinement`.
+pub fn rough_power_balance(
+    cells: usize,
+) -> Result<crate::wet::transient::EnergyBalance, crate::wet::WetError> {
+    use crate::wet::coupled::NewtonSettings;
+    use crate::wet::steady::SteadySettings;
+    use crate::wet::transient::{transient, Strip, TransientSettings};
+    let t = crate::wet::TireFilm::new(&tire_film(cells, 45.0 * crate::units::MPH, 1e-3))?;
+    let steps = 2 * cells;
+    let strip = Strip::from_surface(&correlated_pavement(1e-3, 20e-3), &t, steps)?;
+    let newton = NewtonSettings {
+        tolerance: 1e-8,
+        max_iterations: 60,
+    };
+    let settings = TransientSettings {
+        steps,
+        average_from: cells,
+        steady: SteadySettings {
+            newton,
+            ..SteadySettings::default()
+        },
+        newton,
+        max_halvings: 4,
+        snapshot_step: None,
+    };
+    Ok(transient(&t, &strip, &settings)?.energy)
+}
+
 /// [`tire_film`] at another inflation pressure (Pa): the patch length W/(p·B) and the
 /// spring bed (eqs. 3.12/3.14) follow it.
 pub fn tire_film_inflated(
