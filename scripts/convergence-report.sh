@@ -78,6 +78,27 @@ MD
   cat <<'MD'
 ```
 
+The same ladder's power balance (`energy_balance_error`: |V·(viscous + pressure + contact form
+drag) − Φ − storage| / Φ, docs/models/wet.md "Contact form drag and the power balance"), an
+identity of the continuum film that the discrete one meets as the grid resolves its pressure
+gradients:
+
+`skid converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.energy_balance_error[0]' --order 1`
+
+```
+MD
+  "$skid" converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 \
+    --quantity 'wet.energy_balance_error[0]' --order 1 --out target/converge --quiet 2>&1 || true
+  cat <<'MD'
+```
+
+The mismatch falls with every level, from 0.50 at 16 cells to 0.23 at 40. Its limit is known,
+0, and against it the fall is first order: mismatch × cells = 7.9 / 9.2 / 9.3 / 9.0. The FLAG is
+the tool's three-level Richardson estimate, which takes the limit as unknown (its extrapolate
+is negative) and does not apply to a quantity whose limit is 0. Where the drag ladder above is
+not asymptotic, the balance says the film is still being resolved, not that a limit has been
+reached.
+
 ## Wet model: rough transient on the §3.6 pavement (`wet-speed`), total drag at 30 mph against grid cells (nominal order 1)
 
 0.1 mm rms, point-sampled, 1 mm of water, 25 psi, 80 mm, 120 time steps (the scene's full level).

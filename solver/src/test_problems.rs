@@ -190,18 +190,7 @@ pub fn smooth_power_balance(
 /// `rms` (m) and a Gaussian correlation length `correlation` (m): a pavement whose texture a
 /// fine enough film grid resolves.
 pub fn correlated_pavement(rms: f64, correlation: f64) -> crate::surface::Surface {
-    use crate::surface::{GaussianAmplitude, GaussianParams};
-    crate::surface::generate(&crate::surface::SurfaceParams::Gaussian(GaussianParams {
-        amplitude: GaussianAmplitude::Rms(rms),
-        correlation_length: Some(correlation),
-        grid: crate::surface::Grid {
-            length: 1.0,
-            width: Some(0.1),
-            spacing: 0.5e-3,
-            seed: 314,
-        },
-    }))
-    .expect("a valid grid")
+    section_pavement(rms, Some(correlation))
 }
 
 /// Power balance of the rough transient of [`tire_film`] at 45 mph over 1 mm of water on
@@ -313,10 +302,16 @@ pub fn tire_film_lambda_stall() -> crate::wet::TireFilmParams {
 /// `wet-water-depth`): Gaussian heights of 0.1 mm rms ("0.1 mm average roughness height",
 /// §3.6), uncorrelated at 0.5 mm spacing, 1 m × 0.1 m, seed 314.
 pub fn parametric_pavement() -> crate::surface::Surface {
+    section_pavement(0.1e-3, None)
+}
+
+/// A Gaussian pavement of `rms` (m) on the §3.6 grid (1 m × 0.1 m at 0.5 mm, seed 314), white
+/// noise or with a correlation length (m).
+fn section_pavement(rms: f64, correlation: Option<f64>) -> crate::surface::Surface {
     use crate::surface::{GaussianAmplitude, GaussianParams};
     crate::surface::generate(&crate::surface::SurfaceParams::Gaussian(GaussianParams {
-        amplitude: GaussianAmplitude::Rms(0.1e-3),
-        correlation_length: None,
+        amplitude: GaussianAmplitude::Rms(rms),
+        correlation_length: correlation,
         grid: crate::surface::Grid {
             length: 1.0,
             width: Some(0.1),
