@@ -352,6 +352,7 @@ fn fig_wet_drag(
         ],
     );
     let mut worst_se: f64 = 0.0;
+    let mut worst_balance: f64 = 0.0;
     let mut c = Curves {
         total: Vec::new(),
         viscous: Vec::new(),
@@ -376,6 +377,9 @@ fn fig_wet_drag(
                 failed.push(format!("{x} {unit}: {}", failed_where(e)));
             }
             worst_se = worst_se.max(w.drag_std_error.unwrap_or(0.0));
+            if let Some(e) = w.energy {
+                worst_balance = worst_balance.max(e.relative_error());
+            }
             if let Some(f) = f {
                 c.total.push((x, f.total_drag()));
                 total_se.push(w.drag_std_error.unwrap_or(0.0));
@@ -443,7 +447,7 @@ fn fig_wet_drag(
         table: t,
         svg,
         agreement,
-        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the steady smooth film's drag ladder over 25–200 cells (12.34 → 11.10 N) has no asymptotic order (docs/reports/convergence.md); the rough transient's grid and time-step ladders are Figs. 3.13a/b"),
+        error: format!("time-average standard error ≤ {worst_se:.1e} N (batch means); the film's power balance misses by up to {worst_balance:.2} of its dissipation at these points (`energy_balance_error`, 0 when the grid resolves the film; docs/models/wet.md \"Contact form drag and the power balance\"); the steady smooth film's drag ladder over 25–200 cells (12.34 → 11.10 N) has no asymptotic order (docs/reports/convergence.md); the rough transient's grid and time-step ladders are Figs. 3.13a/b; the solid contact's horizontal push on the tire is in the CSV (`contact_form_drag_n`), not in the plotted drags"),
     })
 }
 
