@@ -104,8 +104,10 @@ pub struct TransientRun {
 /// into the film's viscous dissipation Φ, the spring bed's elastic energy E and the work
 /// of lifting the load F by the rigid approach h0:
 /// $V\,\overline{D} = \overline{\Phi} + (\Delta E + F\,\Delta h_0)/T$ over the window T.
-/// Exact for the continuum equations; the discrete scheme (upwind wedge, backward-Euler
-/// squeeze, node gradients in Φ) closes it to its truncation error.
+/// Exact for the continuum equations; the discrete film (upwind wedge, backward-Euler
+/// squeeze, face sums in Φ against node values in the drags) closes it as the grid resolves
+/// the film's pressure gradients — at about first order on the smooth film and on a
+/// correlated rough pavement, not on white noise at the grid scale (docs/models/wet.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnergyBalance {
     /// V × the window's mean total horizontal force on the tire (W).
