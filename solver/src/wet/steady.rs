@@ -1043,4 +1043,52 @@ mod tests {
             "power-balance mismatch {mismatch:?}"
         );
     }
+
+    /// The contact form drag is taken exactly as the pressure drag is (the same slope of the
+    /// deflected tire, the same quadrature, the same sign): on a Winkler bed (no shear layer)
+    /// w = (p + c)/k_a node by node, so −∫(p + c) ∂_x w telescopes to zero along every row
+    /// (central differences, p + c = 0 on the inlet and outlet columns) and the two drags must
+    /// sum to −∫(p + c) ∂_x s, the undeformed tire's share. Checked on the steady film over a
+    /// frozen rough pavement (16 cells, 45 mph, 1 mm rms with a 20 mm correlation length),
+    /// where the contact form drag is newtons, not round-off (asserted; −5.6 N, so a wrong
+    /// sign would miss by 11 N); to 1e-9 N: the bed rows are linear, so the converged Newton
+    /// iterate meets them to round-off (measured 1.2e-14 N on sums of ≈ 10 N).
+    #[test]
+    fn contact_and_film_form_drags_sum_to_the_undeformed_share_on_a_winkler_bed() {
+        use crate::wet::forces::ddx;
+        use crate::wet::transient::Strip;
+        let mut p = crate::test_problems::tire_film(16, 45.0 * crate::units::MPH, 1e-3);
+        p.bed.tension = 0.0;
+        let t = TireFilm::new(&p).unwrap();
+        let strip = Strip::from_surface(
+            &crate::test_problems::correlated_pavement(1e-3, 20e-3),
+            &t,
+            0,
+        )
+        .unwrap();
+        let r = strip.at(&t, 0, 0);
+        let (s, _) = steady(&t, &r, &SteadySettings::default(), &mut Patterns::default()).unwrap();
+        let f = tire_forces(&t, &s, &r);
+        let sc = &t.scales;
+        let ds = ddx(&t.grid, &t.shape);
+        let undeformed: f64 = (0..t.len())
+            .map(|k| {
+                -t.area[k]
+                    * sc.a
+                    * sc.a
+                    * sc.p_h
+                    * (s.pressure[k] + s.contact[k])
+                    * (sc.a / sc.r)
+                    * ds[k]
+            })
+            .sum();
+        assert!(f.contact_form_drag.abs() > 0.1, "{f:?}");
+        let sum = f.pressure_drag + f.contact_form_drag;
+        assert!(
+            (sum - undeformed).abs() < 1e-9,
+            "pressure {} + contact form {} = {sum} N against {undeformed} N",
+            f.pressure_drag,
+            f.contact_form_drag
+        );
+    }
 }
