@@ -135,6 +135,8 @@ impl EnergyBalance {
 
     /// The balance of `forces` and `energies` (one per step, index 0 the start) over the
     /// steps after `from`, each of duration `dt` (s), at speed `v` (m/s) under load `load` (N).
+    /// Needs at least one step after `from` (`transient` rejects `steps <= average_from`
+    /// before it runs).
     pub fn over(
         forces: &[TireForces],
         energies: &[FilmEnergy],
