@@ -595,6 +595,7 @@ fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
             iterations,
             residual,
             history,
+            stalled,
         } => json!({
             "kind": "not_converged",
             "stage": stage,
@@ -603,6 +604,7 @@ fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
             "iterations": iterations,
             "residual": residual,
             "history": history,
+            "stalled": stalled,
         }),
         WetError::MarchFailed {
             steps,
@@ -656,6 +658,7 @@ pub(crate) fn failed_fallback() -> skid_solver::wet::WetError {
             iterations: 1,
             residual: f64::NAN,
             history: vec![3.0, f64::NAN],
+            stalled: false,
         }),
         march: Box::new(WetError::MarchFailed {
             steps: 4,

@@ -1454,6 +1454,7 @@ mod tests {
             iterations: 60,
             residual: 1.0,
             history: vec![2.0, 1.0],
+            stalled: false,
         }
     }
 

@@ -211,6 +211,30 @@ impl FilmState {
         out
     }
 
+    /// A start over a pavement that moved from `r_old` to `r_new` in one time step: the bed
+    /// moved with the pavement wherever the tire has springs (χ > 0, the footprint),
+    /// $W_k \leftarrow W_k + R_{new,k} - R_{old,k}$, so that every gap of the footprint starts
+    /// where the previous step left it, and then [`FilmState::lifted_over`] `r_new` (outside
+    /// the footprint the bed does not follow). With the gaps kept, the film's conductances
+    /// and its water content θH start at their old values and the step's mass residual at
+    /// the old step's squeeze term; what is wrong is the bed balance, which is linear in
+    /// (W, P, C) and which Newton corrects in one iteration. The plain lifted start keeps W
+    /// instead, so that the pavement's move reappears whole as a change of the gap — on the
+    /// default scene at full (field pavement, 40² × 120, 30 mph) a scaled starting residual
+    /// of 3e2 where this start has 8, and 31 Newton iterations per step where it needs 11
+    /// (session 17, docs/models/wet.md "A conforming start"). The tire frame's physics
+    /// behind it: where the film is thin the tread follows the pavement it rides on.
+    pub fn conformed(&self, t: &TireFilm, r_old: &[f64], r_new: &[f64]) -> FilmState {
+        let mut out = self.clone();
+        for (k, w) in out.deflection.iter_mut().enumerate() {
+            if t.footprint[k] > 0.0 {
+                *w += r_new[k] - r_old[k];
+            }
+        }
+        out.lift_over(t, r_new);
+        out
+    }
+
     /// [`FilmState::lifted_over`] in place (the line search's projection of every trial).
     fn lift_over(&mut self, t: &TireFilm, roughness: &[f64]) {
         let h0 = self.approach;
@@ -835,7 +859,27 @@ fn apply(s: &FilmState, dx: &[f64], dh0: f64, alpha: f64) -> FilmState {
     out
 }
 
-/// Solve one system by semismooth Newton with an Armijo line search on ½‖F‖². `pattern` is built on first use and reused.
+/// Line-search step α at or below which a Newton iteration counts as stalled (skid's
+/// choice, session 17: the stalled solves of the rough transients sit at α ≈ 1e-9 … 5e-4 with
+/// the residual unchanged to four digits, while the slow but progressing phases of the
+/// converging ones take α ≥ 1/128 within a few iterations).
+pub const STALL_STEP: f64 = 1.0 / 1024.0;
+
+/// Consecutive stalled iterations ([`STALL_STEP`]) after which [`solve_time_step`] gives
+/// up and returns [`WetError::NotConverged`] with `stalled: true` instead of spending its
+/// whole budget (skid's choice, session 17): a time step has other starts and fallbacks
+/// (the homotopy, the smoothing ladder, a halved step), and its stalled solves do not
+/// recover — `wet-roughness`'s 2 mm point at `ci` took 4.7 s with the whole budget spent on
+/// its stalls and 2.5 s with this exit (docs/models/wet.md "A conforming start"). The
+/// steady solves keep going: the first stages of the λ continuation progress at
+/// α ≤ 1/1024 for several iterations and then converge (tests
+/// `continuation_restarts_a_failed_first_stage`, `steady_power_balance_closes_under_refinement`
+/// fail with the exit there).
+pub const STALL_ITERATIONS: usize = 3;
+
+/// Solve one system by semismooth Newton with an Armijo line search on ½‖F‖². `pattern` is
+/// built on first use and reused. Stops with [`WetError::NotConverged`] when the budget is
+/// spent.
 pub fn solve(
     sys: &System,
     start: &FilmState,
@@ -844,9 +888,35 @@ pub fn solve(
     stage: &'static str,
     step: usize,
 ) -> Result<(FilmState, SolveReport), WetError> {
+    solve_with(sys, start, settings, pattern, stage, step, false)
+}
+
+/// [`solve`] for the systems of a time step: stops early, `stalled: true`, after
+/// [`STALL_ITERATIONS`] consecutive line searches ended at α ≤ [`STALL_STEP`].
+pub fn solve_time_step(
+    sys: &System,
+    start: &FilmState,
+    settings: &NewtonSettings,
+    pattern: &mut Option<Pattern>,
+    stage: &'static str,
+    step: usize,
+) -> Result<(FilmState, SolveReport), WetError> {
+    solve_with(sys, start, settings, pattern, stage, step, true)
+}
+
+fn solve_with(
+    sys: &System,
+    start: &FilmState,
+    settings: &NewtonSettings,
+    pattern: &mut Option<Pattern>,
+    stage: &'static str,
+    step: usize,
+    stop_when_stalled: bool,
+) -> Result<(FilmState, SolveReport), WetError> {
     let mut s = start.clone();
     let mut history = Vec::new();
     let mut lin = assemble(sys, &s, true);
+    let mut stalled = 0;
     for it in 0..=settings.max_iterations {
         let r = max_norm(&lin);
         history.push(r);
@@ -898,6 +968,11 @@ pub fn solve(
         // rather than stall (the next linearisation sees the new active set).
         s = accepted.unwrap_or_else(|| apply(&s, &dx, dh0, alpha));
         lin = assemble(sys, &s, true);
+        stalled = if alpha <= STALL_STEP { stalled + 1 } else { 0 };
+        if stop_when_stalled && stalled >= STALL_ITERATIONS {
+            history.push(max_norm(&lin));
+            break;
+        }
     }
     let residual = *history.last().unwrap_or(&f64::NAN);
     Err(WetError::NotConverged {
@@ -907,6 +982,7 @@ pub fn solve(
         iterations: history.len().saturating_sub(1),
         residual,
         history,
+        stalled: stop_when_stalled && stalled >= STALL_ITERATIONS,
     })
 }
 
@@ -1090,6 +1166,62 @@ mod tests {
                 assert!(b.relative_error() > 1e-3, "{scheme:?}: {b:?}");
             }
         }
+    }
+
+    /// The conforming start of a time step ([`FilmState::conformed`]) keeps every gap of the
+    /// footprint where the previous state had it: the bed moves with the pavement there, so
+    /// $H_{new} = H_0 + S + W + \delta R - R_{new} = H_{old}$ to round-off (1e-12 of the gap
+    /// scale: two additions of O(1) numbers); outside the footprint (χ = 0, the free rim)
+    /// it is the lifted start ([`FilmState::lifted_over`]), so no gap starts below H_min.
+    /// The previous state is lifted over its own pavement first, as an accepted state is.
+    #[test]
+    fn conformed_start_keeps_the_footprint_gaps() {
+        let mut rng = Lcg(17);
+        // the test problem's domain is the patch alone: take twice its inlet, so that the
+        // grid has a rim ahead of the footprint
+        let mut p = crate::test_problems::tire_film(12, 13.4, 1e-3);
+        p.inlet *= 2.0;
+        let t = TireFilm::new(&p).unwrap();
+        let mut pavement = || -> Vec<f64> {
+            (0..t.len())
+                .map(|_| 3.0 * t.min_film * (rng.next() - 0.5))
+                .collect()
+        };
+        let (r_old, r_new) = (pavement(), pavement());
+        let mut s = FilmState::winkler_contact(&t, &r_old);
+        for (k, w) in s.deflection.iter_mut().enumerate() {
+            *w += 2.0 * t.min_film * ((k * 7919) % 13) as f64 / 13.0;
+        }
+        let s = s.lifted_over(&t, &r_old);
+        let conformed = s.conformed(&t, &r_old, &r_new);
+        let lifted = s.lifted_over(&t, &r_new);
+        let (h_old, h_new, h_lifted) = (
+            s.gap(&t, &r_old),
+            conformed.gap(&t, &r_new),
+            lifted.gap(&t, &r_new),
+        );
+        let (mut inside, mut outside) = (0, 0);
+        for k in 0..t.len() {
+            if t.footprint[k] > 0.0 {
+                inside += 1;
+                assert!(
+                    (h_new[k] - h_old[k]).abs() < 1e-12,
+                    "node {k}: {} vs {}",
+                    h_new[k],
+                    h_old[k]
+                );
+            } else {
+                outside += 1;
+                assert_eq!(conformed.deflection[k], lifted.deflection[k], "node {k}");
+                assert!(h_lifted[k] >= t.min_film * (1.0 - 1e-12), "node {k}");
+            }
+        }
+        assert!(
+            inside > 0 && outside > 0,
+            "{inside} footprint and {outside} rim nodes"
+        );
+        assert_eq!(conformed.pressure, s.pressure);
+        assert_eq!(conformed.approach, s.approach);
     }
 
     /// The condensed Newton step ([`newton_step`]: the complementarity rows eliminated node by

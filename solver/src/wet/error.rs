@@ -7,7 +7,8 @@ use thiserror::Error;
 pub enum WetError {
     /// The semismooth Newton solve of (P, θ, w, contact, h0) did not converge.
     #[error(
-        "wet tire film: Newton did not converge in {stage} (time step {step}, λ = {lambda:e}) after {iterations} iterations, scaled residual {residual:e}"
+        "wet tire film: Newton did not converge in {stage} (time step {step}, λ = {lambda:e}) after {iterations} iterations{}, scaled residual {residual:e}",
+        stall_note(.stalled)
     )]
     NotConverged {
         /// `steady` (with its λ continuation) or `transient`.
@@ -20,6 +21,10 @@ pub enum WetError {
         residual: f64,
         /// Scaled residual (max norm) per Newton iteration.
         history: Vec<f64>,
+        /// The solve stopped early because its line search stalled
+        /// ([`crate::wet::coupled::STALL_ITERATIONS`] steps in a row at α ≤
+        /// [`crate::wet::coupled::STALL_STEP`]), not because its budget ran out.
+        stalled: bool,
     },
 
     /// The pseudo-transient march ([`crate::wet::steady::pseudo_transient`]) did not reach
@@ -63,6 +68,15 @@ pub enum WetError {
         value: f64,
         allowed: String,
     },
+}
+
+/// The clause of [`WetError::NotConverged`]'s message that says why it stopped early.
+fn stall_note(stalled: &bool) -> &'static str {
+    if *stalled {
+        " (stopped early: its line search stalled)"
+    } else {
+        ""
+    }
 }
 
 impl WetError {

@@ -470,6 +470,7 @@ pub fn pseudo_transient(
         iterations: 0,
         residual: r_prev,
         history: vec![],
+        stalled: false,
     });
     Err(WetError::MarchFailed {
         steps,
@@ -612,6 +613,72 @@ mod tests {
             edge_rows < 0.8 * total,
             "edge rows {edge_rows} N of {total} N"
         );
+    }
+
+    /// The stall exit of a time step's solves ([`crate::wet::coupled::solve_time_step`],
+    /// [`STALL_ITERATIONS`]): the smooth 65 mph film's first continuation stage (1e-4 λ from
+    /// the transported dry contact, the system `continuation_restarts_a_failed_first_stage`
+    /// sees fail) creeps at line-search steps α ≤ `coupled::STALL_STEP`. `solve` spends its whole
+    /// budget on it and says it was not stalled; `solve_time_step` stops after exactly
+    /// [`STALL_ITERATIONS`] iterations, says so, and carries their finite residual history.
+    #[test]
+    fn a_time_step_solve_stops_when_its_line_search_stalls() {
+        use crate::wet::coupled::{solve_time_step, STALL_ITERATIONS};
+        let t = smooth_film_65mph(25);
+        let r = vec![0.0; t.len()];
+        let settings = SteadySettings::default();
+        let dry = System {
+            film: &t,
+            roughness: &r,
+            lambda: t.lambda,
+            transient: None,
+            film_on: false,
+            smoothing: FB_SMOOTHING,
+        };
+        let (dry_state, _) = solve(
+            &dry,
+            &FilmState::winkler_contact(&t, &r),
+            &settings.newton,
+            &mut None,
+            "dry contact",
+            0,
+        )
+        .unwrap();
+        let start = dry_state.transported(&t, &r);
+        let sys = System {
+            film_on: true,
+            lambda: t.lambda * settings.continuation_start,
+            smoothing: STAGE_SMOOTHING,
+            ..dry
+        };
+        let budget = settings.newton.max_iterations;
+        match solve(&sys, &start, &settings.newton, &mut None, "steady", 0) {
+            Err(WetError::NotConverged {
+                iterations,
+                stalled,
+                ..
+            }) => assert!(
+                iterations == budget && !stalled,
+                "{iterations} its, stalled {stalled}"
+            ),
+            other => panic!("the stage did not fail: {:?}", other.map(|_| "converged")),
+        }
+        match solve_time_step(&sys, &start, &settings.newton, &mut None, "steady", 0) {
+            Err(WetError::NotConverged {
+                iterations,
+                stalled,
+                history,
+                ..
+            }) => {
+                assert!(
+                    stalled && iterations == STALL_ITERATIONS,
+                    "{iterations} its, stalled {stalled}"
+                );
+                assert_eq!(history.len(), STALL_ITERATIONS + 1);
+                assert!(history.iter().all(|r| r.is_finite()), "{history:?}");
+            }
+            other => panic!("no stall exit: {:?}", other.map(|_| "converged")),
+        }
     }
 
     /// The λ continuation restarts one rung higher when its first stage fails

@@ -6,8 +6,8 @@
 //! batch-means standard error of the average.
 
 use super::coupled::{
-    mass_balance, pavement_between, solve, stored_water, FilmState, NewtonSettings, Pattern,
-    System, Transient, FB_SMOOTHING,
+    mass_balance, pavement_between, solve_time_step, stored_water, FilmState, NewtonSettings,
+    Pattern, System, Transient, FB_SMOOTHING,
 };
 use super::error::WetError;
 use super::forces::{film_energy, tire_forces, FilmEnergy, TireForces};
@@ -68,7 +68,8 @@ pub struct TransientRun {
     pub history: Vec<TireForces>,
     /// Newton iterations per step (index 0: the steady solve's total).
     pub iterations: Vec<usize>,
-    /// Steps that needed a fallback (the plain retry, the smoothing ladder or halving).
+    /// Steps that needed a fallback (the lifted or the plain retry, the pavement homotopy, the
+    /// smoothing ladder or halving).
     pub substepped: usize,
     /// Steps that were halved at least once (their time discretisation is finer).
     pub halved_steps: usize,
@@ -215,10 +216,12 @@ struct Stepped {
 }
 
 /// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`: first
-/// from the state lifted over `r_new` ([`FilmState::lifted_over`]); then from the state as
-/// it is; then the pavement homotopy at fixed ΔT ([`pavement_homotopy`], lifted starts —
+/// from the state with its bed moved with the pavement ([`FilmState::conformed`], session
+/// 17); then from the state lifted over `r_new` ([`FilmState::lifted_over`]); then from the
+/// state as it is; then the pavement homotopy at fixed ΔT ([`pavement_homotopy`], lifted starts —
 /// session 3 had tried it without the lifted starts and the gap safeguard, where it rarely
-/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve`]); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
+/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve_time_step`], which also
+/// gives up on a stalled solve); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
 /// the state (away from the complementarity kinks); last, two half steps over the pavement
 /// halfway (this changes the time discretisation of that step; up to `max_halvings` levels).
 #[allow(clippy::too_many_arguments)] // one recursive time step and its bookkeeping
@@ -234,10 +237,11 @@ fn step(
     depth: usize,
 ) -> Result<Stepped, WetError> {
     let old_flux = state.flux(t, r_old);
-    // The previous state, with the bed lifted where the pavement now reaches above the
-    // film threshold, is the first solve's start; every fallback (and both half steps)
-    // starts from the previous state itself.
-    let lifted = state.lifted_over(t, r_new);
+    // The previous state with its bed moved with the pavement is the first solve's start,
+    // the previous state with the bed lifted where the pavement now reaches above the film
+    // threshold the second's; every further fallback (and both half steps) starts from the
+    // previous state itself.
+    let conformed = state.conformed(t, r_old, r_new);
     let sys = System {
         film: t,
         roughness: r_new,
@@ -263,12 +267,16 @@ fn step(
             halvings: depth,
         }
     };
-    let first = match solve(&sys, &lifted, &settings.newton, pattern, "transient", n) {
+    let first = match solve_time_step(&sys, &conformed, &settings.newton, pattern, "transient", n) {
         Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
         Err(e) => e,
     };
+    let lifted = state.lifted_over(t, r_new);
+    if let Ok((s, r)) = solve_time_step(&sys, &lifted, &settings.newton, pattern, "transient", n) {
+        return Ok(accepted(s, r.iterations, true));
+    }
     // the step from the previous state itself (not lifted)
-    if let Ok((s, r)) = solve(&sys, state, &settings.newton, pattern, "transient", n) {
+    if let Ok((s, r)) = solve_time_step(&sys, state, &settings.newton, pattern, "transient", n) {
         return Ok(accepted(s, r.iterations, true));
     }
     // the pavement homotopy at fixed ΔT: the step's own system reached through
@@ -285,7 +293,7 @@ fn step(
             smoothing: mu,
             ..sys
         };
-        match solve(&sm, &s, &settings.newton, pattern, "transient", n) {
+        match solve_time_step(&sm, &s, &settings.newton, pattern, "transient", n) {
             Ok((next, r)) => {
                 s = next;
                 its += r.iterations;
@@ -368,7 +376,7 @@ fn pavement_homotopy(
             roughness: &r,
             ..*sys
         };
-        let (next, rep) = solve(
+        let (next, rep) = solve_time_step(
             &sm,
             &current.lifted_over(t, &r),
             &settings.newton,
