@@ -4,6 +4,10 @@
 //! (both grid-sequenced since session 9: through 24² and 50², 25²), and the 48² film with the
 //! turbulent-film correction (Hirs/Blasius, session 12: what the option costs). The issue #5
 //! target is the tire on 101² nodes in under 50 ms (docs/performance.md says how far off).
+//! And a rough transient (session 17): the tire at 45 mph over 1 mm of water on a pavement of
+//! 1 mm rms with a 20 mm correlation length, 24² cells and 48 steps
+//! (`test_problems::rough_power_balance`, the problem of check
+//! `wet.tire.rough_power_balance_refinement`), for the issue's 101² × 1500-step target.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use skid_solver::wet::steady::{steady, Patterns, SteadySettings};
@@ -50,9 +54,15 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+fn bench_transient(c: &mut Criterion) {
+    c.bench_function("wet/tire_transient_rough_24x24", |b| {
+        b.iter(|| skid_solver::test_problems::rough_power_balance(24).expect("rough transient"))
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = bench
+    targets = bench, bench_transient
 }
 criterion_main!(benches);

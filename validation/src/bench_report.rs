@@ -71,6 +71,11 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
         "— (cost of the option)",
     ),
     (
+        "wet_tire_transient_rough_24x24",
+        "coupled tire film, rough transient, 45 mph, 25² nodes × 48 steps over 1 mm rms with a 20 mm correlation length (test_problems::rough_power_balance; conforming starts and the stall exit, session 17)",
+        "101² × 1500 steps < 2 s (#5)",
+    ),
+    (
         "wet_pad_steady_100x100",
         "Reynolds assembly + sparse Cholesky + solve, 101² nodes",
         "linear core of the 50 ms tire target (#5)",

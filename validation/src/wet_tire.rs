@@ -28,6 +28,8 @@ pub struct WetPoint {
     pub forces: Option<TireForces>,
     /// Batch-means standard error of the time-averaged total drag (transient only).
     pub drag_std_error: Option<f64>,
+    /// Newton iterations spent: the steady start's and every time step's, the solves of
+    /// failed starts and fallbacks included (`wet.csv`'s `iterations`).
     pub iterations: usize,
     /// The typed failure, when the solve did not converge.
     pub error: Option<WetError>,

@@ -66,7 +66,8 @@ pub struct TransientRun {
     pub averaged: Averaged,
     /// Forces at every step (index 0: the steady start).
     pub history: Vec<TireForces>,
-    /// Newton iterations per step (index 0: the steady solve's total).
+    /// Newton iterations per step, those of its failed starts and fallbacks included (index
+    /// 0: the steady solve's total).
     pub iterations: Vec<usize>,
     /// Steps that needed a fallback (the lifted or the plain retry, the pavement homotopy, the
     /// smoothing ladder or halving).
@@ -267,26 +268,30 @@ fn step(
             halvings: depth,
         }
     };
+    // Newton iterations spent by the solves that failed (the step reports every iteration
+    // it took, not only its accepted solve's)
     let first = match solve_time_step(&sys, &conformed, &settings.newton, pattern, "transient", n) {
         Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
         Err(e) => e,
     };
+    let mut spent = first.iterations();
     let lifted = state.lifted_over(t, r_new);
-    if let Ok((s, r)) = solve_time_step(&sys, &lifted, &settings.newton, pattern, "transient", n) {
-        return Ok(accepted(s, r.iterations, true));
-    }
-    // the step from the previous state itself (not lifted)
-    if let Ok((s, r)) = solve_time_step(&sys, state, &settings.newton, pattern, "transient", n) {
-        return Ok(accepted(s, r.iterations, true));
+    // the lifted start, then the previous state itself
+    for start in [&lifted, state] {
+        match solve_time_step(&sys, start, &settings.newton, pattern, "transient", n) {
+            Ok((s, r)) => return Ok(accepted(s, spent + r.iterations, true)),
+            Err(e) => spent += e.iterations(),
+        }
     }
     // the pavement homotopy at fixed ΔT: the step's own system reached through
     // PAVEMENT_INCREMENTS pavements between r_old and r_new, each solve started
     // from the last one lifted over its pavement (the time discretisation is kept)
-    if let Some((s, its)) = pavement_homotopy(t, state, r_old, r_new, &sys, settings, pattern, n) {
-        return Ok(accepted(s, its, true));
+    match pavement_homotopy(t, state, r_old, r_new, &sys, settings, pattern, n) {
+        Ok((s, its)) => return Ok(accepted(s, spent + its, true)),
+        Err(its) => spent += its,
     }
     let mut s = state.clone();
-    let mut its = 0;
+    let mut its = spent;
     let mut ladder = true;
     for mu in [1e-2, 1e-4, FB_SMOOTHING] {
         let sm = System {
@@ -298,7 +303,8 @@ fn step(
                 s = next;
                 its += r.iterations;
             }
-            Err(_) => {
+            Err(e) => {
+                its += e.iterations();
                 ladder = false;
                 break;
             }
@@ -310,6 +316,7 @@ fn step(
     if depth >= settings.max_halvings {
         return Err(first);
     }
+    let spent = its;
     let mid: Vec<f64> = r_old
         .iter()
         .zip(r_new)
@@ -338,7 +345,7 @@ fn step(
         depth + 1,
     )?;
     Ok(Stepped {
-        iterations: first_half.iterations + second_half.iterations,
+        iterations: spent + first_half.iterations + second_half.iterations,
         fallback: true,
         mass_error: first_half.mass_error.max(second_half.mass_error),
         water: first_half.water.add(second_half.water),
@@ -355,7 +362,8 @@ pub const PAVEMENT_INCREMENTS: usize = 4;
 /// Solve the step's system `sys` (pavement `r_new`, old flux and ΔT of the step) through the
 /// pavements r_old + (m/M)(r_new − r_old), m = 1 … M = [`PAVEMENT_INCREMENTS`], each
 /// started from the previous solution lifted over its pavement. Only the last system is
-/// the step's; the intermediate ones are a path to it. `None` if any increment fails.
+/// the step's; the intermediate ones are a path to it. `Err` with the Newton iterations
+/// spent if any increment fails.
 #[allow(clippy::too_many_arguments)] // the step's data, passed through
 fn pavement_homotopy(
     t: &TireFilm,
@@ -366,7 +374,7 @@ fn pavement_homotopy(
     settings: &TransientSettings,
     pattern: &mut Option<Pattern>,
     n: usize,
-) -> Option<(FilmState, usize)> {
+) -> Result<(FilmState, usize), usize> {
     let mut current = state.clone();
     let mut iterations = 0;
     for m in 1..=PAVEMENT_INCREMENTS {
@@ -376,19 +384,22 @@ fn pavement_homotopy(
             roughness: &r,
             ..*sys
         };
-        let (next, rep) = solve_time_step(
+        match solve_time_step(
             &sm,
             &current.lifted_over(t, &r),
             &settings.newton,
             pattern,
             "transient",
             n,
-        )
-        .ok()?;
-        current = next;
-        iterations += rep.iterations;
+        ) {
+            Ok((next, rep)) => {
+                current = next;
+                iterations += rep.iterations;
+            }
+            Err(e) => return Err(iterations + e.iterations()),
+        }
     }
-    Some((current, iterations))
+    Ok((current, iterations))
 }
 
 fn average(history: &[TireForces]) -> Averaged {
