@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: reproduce
 tool_version: 0.1.0
-commit: 1716d2e12f9e02ba53e358f23b73bc4c67f4bb6a
+commit: 70910ccc32bccd58b2dc1ce2872a8a13d9ac04d5
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless reproduce
 seed: 0

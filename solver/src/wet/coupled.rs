@@ -218,7 +218,8 @@ impl FilmState {
     /// the footprint the bed does not follow). With the gaps kept, the film's conductances
     /// and its water content θH start at their old values and the step's mass residual at
     /// the old step's squeeze term; what is wrong is the bed balance, which is linear in
-    /// (W, P, C) and which Newton corrects in one iteration. The plain lifted start keeps W
+    /// (W, P, C), so that a full Newton step corrects it up to the projection onto gaps
+    /// ≥ H_min (measured: bed residual 0.64 → 0.04 in the first iteration). The plain lifted start keeps W
     /// instead, so that the pavement's move reappears whole as a change of the gap — on the
     /// default scene at full (field pavement, 40² × 120, 30 mph) a scaled starting residual
     /// of 3e2 where this start has 8, and 31 Newton iterations per step where it needs 11
@@ -865,13 +866,15 @@ fn apply(s: &FilmState, dx: &[f64], dh0: f64, alpha: f64) -> FilmState {
 /// converging ones take α ≥ 1/128 within a few iterations).
 pub const STALL_STEP: f64 = 1.0 / 1024.0;
 
-/// Consecutive stalled iterations ([`STALL_STEP`]) after which [`solve_time_step`] gives
+/// Consecutive stalled iterations ([`STALL_STEP`]) after which [`solve_unless_stalled`] gives
 /// up and returns [`WetError::NotConverged`] with `stalled: true` instead of spending its
-/// whole budget (skid's choice, session 17): a time step has other starts and fallbacks
-/// (the homotopy, the smoothing ladder, a halved step), and its stalled solves do not
-/// recover — `wet-roughness`'s 2 mm point at `ci` took 4.7 s with the whole budget spent on
-/// its stalls and 2.5 s with this exit (docs/models/wet.md "A conforming start"). The
-/// steady solves keep going: the first stages of the λ continuation progress at
+/// whole budget (skid's choice, session 17). Used where the caller has somewhere else to
+/// go: a time step (its other starts, the homotopy, the smoothing ladder, a halved step) and
+/// the steady rough start's pavement continuation (a smaller increment, then the march).
+/// Their stalled solves do not recover: `wet-roughness`'s 2 mm point at `ci` took 4.8 s with
+/// the whole budget spent on its stalls and 2.3 s with this exit (docs/models/wet.md "A
+/// conforming start and a stall exit"). The λ continuation and the pseudo-transient march
+/// keep their whole budget ([`solve`]): the λ continuation's first stages progress at
 /// α ≤ 1/1024 for several iterations and then converge (tests
 /// `continuation_restarts_a_failed_first_stage`, `steady_power_balance_closes_under_refinement`
 /// fail with the exit there).
@@ -891,9 +894,10 @@ pub fn solve(
     solve_with(sys, start, settings, pattern, stage, step, false)
 }
 
-/// [`solve`] for the systems of a time step: stops early, `stalled: true`, after
-/// [`STALL_ITERATIONS`] consecutive line searches ended at α ≤ [`STALL_STEP`].
-pub fn solve_time_step(
+/// [`solve`] that stops early, `stalled: true`, after [`STALL_ITERATIONS`] consecutive line
+/// searches ended at α ≤ [`STALL_STEP`]: for the solves of a time step and of the pavement
+/// continuation, which have fallbacks.
+pub fn solve_unless_stalled(
     sys: &System,
     start: &FilmState,
     settings: &NewtonSettings,

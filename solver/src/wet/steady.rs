@@ -7,8 +7,8 @@
 //! ([`pseudo_transient`]).
 
 use super::coupled::{
-    pavement_between, residual_norm, solve, FilmState, NewtonSettings, Pattern, SolveReport,
-    System, Transient, FB_SMOOTHING,
+    pavement_between, residual_norm, solve, solve_unless_stalled, FilmState, NewtonSettings,
+    Pattern, SolveReport, System, Transient, FB_SMOOTHING,
 };
 use super::error::WetError;
 use super::tire::TireFilm;
@@ -507,7 +507,7 @@ fn continue_pavement(
             ..*template
         };
         // the solve from a lifted start, then from the last state itself
-        let res = solve(
+        let res = solve_unless_stalled(
             &sys,
             &state.lifted_over(template.film, &r),
             newton,
@@ -515,7 +515,7 @@ fn continue_pavement(
             "steady",
             0,
         )
-        .or_else(|_| solve(&sys, &state, newton, pattern, "steady", 0));
+        .or_else(|_| solve_unless_stalled(&sys, &state, newton, pattern, "steady", 0));
         match res {
             Ok((next, rep)) => {
                 iterations += rep.iterations;
@@ -615,15 +615,15 @@ mod tests {
         );
     }
 
-    /// The stall exit of a time step's solves ([`crate::wet::coupled::solve_time_step`],
+    /// The stall exit of a time step's solves ([`crate::wet::coupled::solve_unless_stalled`],
     /// [`STALL_ITERATIONS`]): the smooth 65 mph film's first continuation stage (1e-4 λ from
     /// the transported dry contact, the system `continuation_restarts_a_failed_first_stage`
     /// sees fail) creeps at line-search steps α ≤ `coupled::STALL_STEP`. `solve` spends its whole
-    /// budget on it and says it was not stalled; `solve_time_step` stops after exactly
+    /// budget on it and says it was not stalled; `solve_unless_stalled` stops after exactly
     /// [`STALL_ITERATIONS`] iterations, says so, and carries their finite residual history.
     #[test]
     fn a_time_step_solve_stops_when_its_line_search_stalls() {
-        use crate::wet::coupled::{solve_time_step, STALL_ITERATIONS};
+        use crate::wet::coupled::STALL_ITERATIONS;
         let t = smooth_film_65mph(25);
         let r = vec![0.0; t.len()];
         let settings = SteadySettings::default();
@@ -663,7 +663,7 @@ mod tests {
             ),
             other => panic!("the stage did not fail: {:?}", other.map(|_| "converged")),
         }
-        match solve_time_step(&sys, &start, &settings.newton, &mut None, "steady", 0) {
+        match solve_unless_stalled(&sys, &start, &settings.newton, &mut None, "steady", 0) {
             Err(WetError::NotConverged {
                 iterations,
                 stalled,

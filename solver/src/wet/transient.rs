@@ -6,7 +6,7 @@
 //! batch-means standard error of the average.
 
 use super::coupled::{
-    mass_balance, pavement_between, solve_time_step, stored_water, FilmState, NewtonSettings,
+    mass_balance, pavement_between, solve_unless_stalled, stored_water, FilmState, NewtonSettings,
     Pattern, System, Transient, FB_SMOOTHING,
 };
 use super::error::WetError;
@@ -221,7 +221,7 @@ struct Stepped {
 /// 17); then from the state lifted over `r_new` ([`FilmState::lifted_over`]); then from the
 /// state as it is; then the pavement homotopy at fixed ΔT ([`pavement_homotopy`], lifted starts —
 /// session 3 had tried it without the lifted starts and the gap safeguard, where it rarely
-/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve_time_step`], which also
+/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve_unless_stalled`], which also
 /// gives up on a stalled solve); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
 /// the state (away from the complementarity kinks); last, two half steps over the pavement
 /// halfway (this changes the time discretisation of that step; up to `max_halvings` levels).
@@ -270,15 +270,16 @@ fn step(
     };
     // Newton iterations spent by the solves that failed (the step reports every iteration
     // it took, not only its accepted solve's)
-    let first = match solve_time_step(&sys, &conformed, &settings.newton, pattern, "transient", n) {
-        Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
-        Err(e) => e,
-    };
+    let first =
+        match solve_unless_stalled(&sys, &conformed, &settings.newton, pattern, "transient", n) {
+            Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
+            Err(e) => e,
+        };
     let mut spent = first.iterations();
     let lifted = state.lifted_over(t, r_new);
     // the lifted start, then the previous state itself
     for start in [&lifted, state] {
-        match solve_time_step(&sys, start, &settings.newton, pattern, "transient", n) {
+        match solve_unless_stalled(&sys, start, &settings.newton, pattern, "transient", n) {
             Ok((s, r)) => return Ok(accepted(s, spent + r.iterations, true)),
             Err(e) => spent += e.iterations(),
         }
@@ -298,7 +299,7 @@ fn step(
             smoothing: mu,
             ..sys
         };
-        match solve_time_step(&sm, &s, &settings.newton, pattern, "transient", n) {
+        match solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n) {
             Ok((next, r)) => {
                 s = next;
                 its += r.iterations;
@@ -384,7 +385,7 @@ fn pavement_homotopy(
             roughness: &r,
             ..*sys
         };
-        match solve_time_step(
+        match solve_unless_stalled(
             &sm,
             &current.lifted_over(t, &r),
             &settings.newton,
