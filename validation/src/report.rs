@@ -645,7 +645,7 @@ fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
 }
 
 /// A failed fallback as the solver returns it, for the tests of what reports it: a steady
-/// start's `NotConverged` (residual and last history entry NaN) and a four-step march whose
+/// start's `NotConverged` (residual and last history entry NaN, stopped as stalled) and a four-step march whose
 /// last solve was singular.
 #[cfg(test)]
 pub(crate) fn failed_fallback() -> skid_solver::wet::WetError {
@@ -658,7 +658,7 @@ pub(crate) fn failed_fallback() -> skid_solver::wet::WetError {
             iterations: 1,
             residual: f64::NAN,
             history: vec![3.0, f64::NAN],
-            stalled: false,
+            stalled: true,
         }),
         march: Box::new(WetError::MarchFailed {
             steps: 4,
@@ -686,6 +686,7 @@ mod tests {
         assert_eq!(v["continuation"]["kind"], json!("not_converged"));
         assert_eq!(v["continuation"]["history"], json!([3.0, null]));
         assert_eq!(v["continuation"]["residual"], Value::Null);
+        assert_eq!(v["continuation"]["stalled"], json!(true));
         assert_eq!(v["march"]["steps"], json!(4));
         assert_eq!(v["march"]["steady_history"], json!([2.0, 0.5]));
         assert_eq!(v["march"]["iterations"], json!(7));
