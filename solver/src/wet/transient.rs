@@ -268,13 +268,13 @@ fn step(
             halvings: depth,
         }
     };
-    // Newton iterations spent by the solves that failed (the step reports every iteration
-    // it took, not only its accepted solve's)
     let first =
         match solve_unless_stalled(&sys, &conformed, &settings.newton, pattern, "transient", n) {
             Ok((s, r)) => return Ok(accepted(s, r.iterations, false)),
             Err(e) => e,
         };
+    // Newton iterations spent by the solves that failed (the step reports every iteration
+    // it took, not only its accepted solve's)
     let mut spent = first.iterations();
     let lifted = state.lifted_over(t, r_new);
     // the lifted start, then the previous state itself
@@ -292,7 +292,6 @@ fn step(
         Err(its) => spent += its,
     }
     let mut s = state.clone();
-    let mut its = spent;
     let mut ladder = true;
     for mu in [1e-2, 1e-4, FB_SMOOTHING] {
         let sm = System {
@@ -302,22 +301,21 @@ fn step(
         match solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n) {
             Ok((next, r)) => {
                 s = next;
-                its += r.iterations;
+                spent += r.iterations;
             }
             Err(e) => {
-                its += e.iterations();
+                spent += e.iterations();
                 ladder = false;
                 break;
             }
         }
     }
     if ladder {
-        return Ok(accepted(s, its, true));
+        return Ok(accepted(s, spent, true));
     }
     if depth >= settings.max_halvings {
         return Err(first);
     }
-    let spent = its;
     let mid: Vec<f64> = r_old
         .iter()
         .zip(r_new)
