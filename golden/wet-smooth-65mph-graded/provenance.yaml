@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-smooth-65mph-graded
 tool_version: 0.1.0
-commit: 51b065c5c319fe9f95591c4bafdefcdfad2dff06
+commit: 16ee0d04b97807fd992880f066bb77bda84a1730
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-smooth-65mph-graded
 seed: 1

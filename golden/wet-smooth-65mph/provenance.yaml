@@ -2,7 +2,7 @@
 # and review the diff like code.
 scene: wet-smooth-65mph
 tool_version: 0.1.0
-commit: 0ebe511272df2bba1a250b163cbbb88ea7bbaee9
+commit: 16ee0d04b97807fd992880f066bb77bda84a1730
 toolchain: rustc 1.95.0 (59807616e 2026-04-14)
 command: skid golden bless wet-smooth-65mph
 seed: 1

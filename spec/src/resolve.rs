@@ -370,13 +370,6 @@ fn resolve_wet_numerics(
                     width: need(&g.width, "width")?,
                     finest_ratio: need(&g.finest_ratio, "finest_ratio")?,
                 };
-                if w.pavement_sampling.as_deref() == Some("cell_average") {
-                    return Err(SpecError::invalid(
-                        "numerics.wet.pavement_sampling",
-                        "\"cell_average\"",
-                        "point with numerics.wet.grading (a cell average over each node's own control volume on a graded grid is not implemented)",
-                    ));
-                }
                 Some(grading)
             }
         },

@@ -683,7 +683,8 @@ fn grid_across_is_a_tire_setting() {
 /// `numerics.wet.grading` (session 19): resolved in SI units and emitted so that the resolved
 /// scene reads back the same; each field required and bounded; the cluster point inside the
 /// film domain (the tire here: 4826 N, 24 psi, 80 mm wide → patch 365 mm, domain ±182 mm);
-/// refused for the validation pads and with cell-average sampling.
+/// refused for the validation pads; taken with cell-average sampling (session 20; refused
+/// until then).
 #[test]
 fn grading_is_a_tire_setting_inside_the_film_domain() {
     let tire = |extra: &str| {
@@ -745,10 +746,14 @@ fn grading_is_a_tire_setting_inside_the_film_domain() {
         None
     )
     .is_ok());
-    expect(
+    // cell averages over each node's own control volume (session 20)
+    let c = load_str(
         &tire(", pavement_sampling: cell_average, grading: { at: -50 mm, width: 3 mm, finest_ratio: 0.1 }"),
-        &["numerics.wet.pavement_sampling", "cell_average", "grading"],
-    );
+        None,
+    )
+    .unwrap();
+    assert_eq!(c.base.numerics.wet.pavement_sampling, "cell_average");
+    assert_eq!(c.base.numerics.wet.grading, s.base.numerics.wet.grading);
     let pad = "schema: 1\nname: p\npavement: { kind: gaussian, rms: 0.1 mm, length: 0.2 m }\nwater: { depth: 1 mm }\nconditions: { speed: [30 mph] }\nanalyses: [wet]\nnumerics: { wet: { geometry: { kind: inclined_pad, length: 100 mm, inlet_gap: 0.22 mm, outlet_gap: 0.10 mm }, grid: 50, grading: { at: 10 mm, width: 3 mm, finest_ratio: 0.5 } } }\n";
     expect(pad, &["numerics.wet.grading", "validation pads"]);
 }

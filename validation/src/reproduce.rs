@@ -841,6 +841,7 @@ fn smooth_film(level: Level) -> Result<SmoothFilm, RunError> {
         columns: nxn + steps,
         heights: vec![0.0; (nxn + steps) * nyn],
         substeps: 1,
+        windows: None,
     };
     let run = transient(&film, &strip, &transient_settings).map_err(fail)?;
     Ok(SmoothFilm {

@@ -84,6 +84,11 @@ impl Field {
     }
 }
 
+/// The film of state `s` in SI units. The film and contact pressures are written as
+/// max(0, ·): a converged state meets its complementarity rows (P ≥ 0, C ≥ 0) to the Newton
+/// tolerance, so a cavitated or open node can carry a round-off P or C of −1e-20 … −1e-14
+/// p_h (seen in `wet_field.csv` until session 20), which is zero pressure; the forces are
+/// integrated from the solver's own values.
 fn field(t: &TireFilm, step: usize, s: &FilmState, r: &[f64], mean_pressure: &[f64]) -> Field {
     let (nxn, _) = t.grid.shape();
     let h = s.gap(t, r);
@@ -92,11 +97,11 @@ fn field(t: &TireFilm, step: usize, s: &FilmState, r: &[f64], mean_pressure: &[f
         step,
         x: (0..t.len()).map(|k| t.grid.x(k % nxn) * a).collect(),
         y: (0..t.len()).map(|k| t.grid.y(k / nxn) * a).collect(),
-        pressure: s.pressure.iter().map(|p| p * ph).collect(),
+        pressure: s.pressure.iter().map(|p| p.max(0.0) * ph).collect(),
         film: h.iter().map(|v| v * gap).collect(),
         fill: s.cavity.iter().map(|v| (1.0 - v).clamp(0.0, 1.0)).collect(),
-        contact: s.contact.iter().map(|c| c * ph).collect(),
-        mean_pressure: mean_pressure.iter().map(|p| p * ph).collect(),
+        contact: s.contact.iter().map(|c| c.max(0.0) * ph).collect(),
+        mean_pressure: mean_pressure.iter().map(|p| p.max(0.0) * ph).collect(),
     }
 }
 
@@ -205,7 +210,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     PavementSampling::Point
                 };
                 let strip = Strip::from_surface_with(surface, &t, w.steps, sampling, w.substeps)?;
-                resolved = strip_rms(&strip) * t.scales.gap();
+                resolved = strip.resolved_rms(&t, w.steps) * t.scales.gap();
                 transient(&t, &strip, &settings).map(|run| {
                     halving = Some((run.halved_steps, run.deepest_halving));
                     energy = Some(run.energy);
@@ -291,13 +296,6 @@ fn roughness(scene: &Scene, surface: &Surface) -> f64 {
     skid_solver::texture::moments::moments(&surface.rows(), surface.dx())
         .m0
         .sqrt()
-}
-
-/// rms of a strip's heights about their mean (dimensionless).
-fn strip_rms(s: &Strip) -> f64 {
-    let n = s.heights.len().max(1) as f64;
-    let mean = s.heights.iter().sum::<f64>() / n;
-    (s.heights.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / n).sqrt()
 }
 
 /// The columns of `wet.csv` that every wet geometry writes (issue #5's list).

@@ -1292,6 +1292,66 @@ fn grid_across_sets_the_cells_across() {
     assert_eq!(col("converged"), "true");
 }
 
+/// Cell-average sampling on a graded grid (session 20): the default scene (`lwst-wet-field`,
+/// cell-averaged field pavement) at `ci` with a zone at its inlet (−93 mm, 20 mm wide, finest
+/// cell 0.3 of the mean) converges with its water account closed, and its nodes see more of
+/// the texture than the uniform grid's: the field's heights are short-correlated against
+/// the cells, so a window's mean has a variance ∝ 1/width and the nodes' mean of 1/width
+/// exceeds 1/(mean width) on any non-uniform grid (Jensen), which the rms over the nodes
+/// (`resolved_roughness_mm`) shows.
+#[test]
+fn cell_averages_follow_a_graded_grid() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = canonical_scene("lwst-wet-field")
+        .replace("speed: [30 mph, 40 mph, 50 mph, 60 mph]", "speed: [30 mph]");
+    let marker = "    steps: { ci: 24, full: 120 }";
+    assert!(scene.contains(marker), "the scene's numerics changed");
+    assert!(scene.contains("pavement_sampling: cell_average"));
+    let graded = scene.replace(
+        marker,
+        &format!("{marker}\n    grading: {{ at: -93 mm, width: 20 mm, finest_ratio: 0.3 }}"),
+    );
+    let uniform = first_wet_row(dir.path(), "uniform", "lwst-wet-field", &scene);
+    let zoned = first_wet_row(dir.path(), "graded", "lwst-wet-field", &graded);
+    assert_eq!(cell(&zoned, "converged"), "true");
+    let num = |r: &WetRow, c: &str| cell(r, c).parse::<f64>().unwrap();
+    assert!(num(&zoned, "mass_balance_error") < 1e-3);
+    assert!(num(&zoned, "total_drag_n").is_finite());
+    let (g, u) = (
+        num(&zoned, "resolved_roughness_mm"),
+        num(&uniform, "resolved_roughness_mm"),
+    );
+    assert!(g > u, "graded nodes see {g} mm rms, uniform {u} mm");
+    let resolved =
+        std::fs::read_to_string(dir.path().join("graded/lwst-wet-field/scene.resolved.yaml"))
+            .unwrap();
+    assert!(resolved.contains("pavement_sampling: cell_average") && resolved.contains("grading:"));
+    // the field's pressures are the physical, non-negative ones on both grids (until session 20
+    // round-off values of −1e-25 … −1e-14 kPa were printed at cavitated nodes)
+    for run in ["uniform", "graded"] {
+        let field = std::fs::read_to_string(
+            dir.path()
+                .join(format!("{run}/lwst-wet-field/wet_field.csv")),
+        )
+        .unwrap();
+        let mut lines = field.lines();
+        let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let cols: Vec<usize> = ["pressure_kpa", "contact_kpa", "mean_pressure_kpa"]
+            .iter()
+            .map(|c| head.iter().position(|h| h == c).unwrap())
+            .collect();
+        let mut positive = 0;
+        for l in lines {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            for &c in &cols {
+                assert!(v[c] >= 0.0, "{run}: {} = {} in {l}", head[c], v[c]);
+                positive += usize::from(v[c] > 0.0);
+            }
+        }
+        assert!(positive > 0, "{run}: a film with no pressure");
+    }
+}
+
 /// `numerics.wet.grading` reaches the tire film: `wet-smooth-65mph` at `ci` (16 cells along
 /// x) refined over a zone at −93 mm, 20 mm wide, with a finest cell 0.3 of the mean converges,
 /// records the zone in its resolved scene, and writes a field whose nodes along x span the

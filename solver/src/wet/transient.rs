@@ -26,6 +26,62 @@ pub struct Strip {
     pub heights: Vec<f64>,
     /// Time steps per cell of pavement travel (default 1: Δt = Δx/V, dissertation §3.4.2).
     pub substeps: usize,
+    /// Cell averages over each node's own control volume on a graded grid
+    /// ([`PavementSampling::CellAverage`] with [`crate::wet::grading`]); `None` otherwise.
+    /// When present the nodes read their windows from it and `heights` holds what a uniform
+    /// grid of the mean cell would see (the averages over a mean-cell window at each column).
+    pub windows: Option<CellWindows>,
+}
+
+/// The pavement of a graded grid's cell averages (session 20): each film row's surface,
+/// averaged across its cell as on a uniform grid, kept at the surface's own spacing together
+/// with its running integral, and each node's window, its control volume
+/// $[x_{i-1/2}, x_{i+1/2}]$ (half-way to the neighbours; the end nodes' windows are
+/// symmetric). Node i at time step s sees
+/// $$\bar r_i = \frac{I(b) - I(a)}{b - a},\qquad
+/// [a, b] = [x_{i-1/2}, x_{i+1/2}] - x_0 + (m\,steps - s)\,\bar{\Delta x}/m,$$
+/// with $I$ the exact integral of the linear interpolant of the samples (piecewise
+/// quadratic). On a uniform grid the strip's own trapezoidal windows over whole samples do
+/// the same job and are kept as they are (their goldens are unchanged); the two agree to the
+/// quadrature's O(d²) on a smooth surface and exactly on a linear one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellWindows {
+    /// Sample spacing along the strip (m, the surface's own).
+    spacing: f64,
+    /// Strip coordinate of each row's first sample (m; node 0 at the run's end is at 0).
+    origin: f64,
+    /// Samples per row.
+    len: usize,
+    /// Across-averaged dimensionless heights, row-major (rows × `len`).
+    heights: Vec<f64>,
+    /// Running integral of `heights` along the row from its first sample (height × m).
+    integral: Vec<f64>,
+    /// Each node's window [a, b] in strip coordinates at the run's end (m).
+    windows: Vec<(f64, f64)>,
+    /// Pavement travel per time step (m): the mean cell over the sub-steps.
+    travel: f64,
+}
+
+impl CellWindows {
+    /// $I(\xi)$ of row j: the running integral at the last sample at or before ξ plus the
+    /// linear interpolant's integral from there.
+    fn integral_at(&self, j: usize, xi: f64) -> f64 {
+        let u = (xi - self.origin) / self.spacing;
+        debug_assert!(
+            u >= 0.0 && u <= (self.len - 1) as f64,
+            "window outside the strip: {u}"
+        );
+        let k = (u.max(0.0).floor() as usize).min(self.len - 2);
+        let f = u - k as f64;
+        let row = j * self.len;
+        let (r0, r1) = (self.heights[row + k], self.heights[row + k + 1]);
+        self.integral[row + k] + self.spacing * (r0 * f + 0.5 * (r1 - r0) * f * f)
+    }
+
+    /// Mean of row j over [a, b] (m; b > a).
+    fn mean(&self, j: usize, a: f64, b: f64) -> f64 {
+        (self.integral_at(j, b) - self.integral_at(j, a)) / (b - a)
+    }
 }
 
 impl Strip {
@@ -45,6 +101,15 @@ impl Strip {
         let (nxn, nyn) = t.grid.shape();
         let m = self.substeps;
         let mut out = Vec::with_capacity(nxn * nyn);
+        if let Some(w) = &self.windows {
+            let shift = (m * steps - s) as f64 * w.travel;
+            for j in 0..nyn {
+                for &(a, b) in &w.windows {
+                    out.push(w.mean(j, a + shift, b + shift));
+                }
+            }
+            return out;
+        }
         if !t.grid.is_uniform() {
             let (x0, dx) = (t.grid.x0, t.grid.dx());
             let shift = (m * steps - s) as f64;
@@ -75,6 +140,30 @@ impl Strip {
     /// `substeps` per step.
     pub fn columns_for(nodes: usize, steps: usize, substeps: usize) -> usize {
         substeps * (nodes - 1 + steps) + 1
+    }
+
+    /// rms about the mean of the pavement heights the film's nodes see over a run of `steps`
+    /// (dimensionless; `resolved_roughness_mm`): the strip's own heights, or, with
+    /// [`CellWindows`], every node's window average at every whole step (a graded grid's
+    /// fine cells see more of the texture than its coarse ones).
+    pub fn resolved_rms(&self, t: &TireFilm, steps: usize) -> f64 {
+        let rms = |v: &mut dyn Iterator<Item = f64>| {
+            let (mut n, mut sum, mut sq) = (0.0, 0.0, 0.0);
+            for h in v {
+                n += 1.0;
+                sum += h;
+                sq += h * h;
+            }
+            let n: f64 = f64::max(n, 1.0);
+            let mean = sum / n;
+            (sq / n - mean * mean).max(0.0).sqrt()
+        };
+        if self.windows.is_none() {
+            let n = self.heights.len().max(1) as f64;
+            let mean = self.heights.iter().sum::<f64>() / n;
+            return (self.heights.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / n).sqrt();
+        }
+        rms(&mut (0..=steps).flat_map(|n| self.at(t, steps, n)))
     }
 }
 
@@ -631,7 +720,9 @@ pub enum PavementSampling {
     Point,
     /// The mean height over the node's control volume (trapezoidal over the nearest whole
     /// number of surface samples; a cell finer than the samples falls back to the point): the
-    /// finite-volume gap's own average, the sub-cell roughness averaged out.
+    /// finite-volume gap's own average, the sub-cell roughness averaged out. On a graded grid
+    /// the exact mean of the samples' linear interpolant over each node's own control volume
+    /// ([`CellWindows`], session 20).
     CellAverage,
 }
 
@@ -671,16 +762,6 @@ impl Strip {
                 allowed: "at least 1 time step per cell".into(),
             });
         }
-        if sampling == PavementSampling::CellAverage && !t.grid.is_uniform() {
-            return Err(WetError::InvalidInput {
-                parameter: "grading.finest_ratio",
-                value: t.grid.finest_ratio(),
-                allowed: "1 (a uniform grid) with cell-average pavement sampling (a cell \
-                          average over each node's own control volume on a graded grid is \
-                          not implemented; use point sampling)"
-                    .into(),
-            });
-        }
         let columns = Strip::columns_for(nxn, steps, substeps);
         // the cell along x and across (m), and the pavement's travel per time step: the
         // strip's column spacing
@@ -716,19 +797,89 @@ impl Strip {
                 (hy / d).round() as usize
             },
         );
-        if sampling == PavementSampling::CellAverage && (mx > 1 || my > 1) {
-            // trapezoidal weights over a window of m sample spacings centred on the sample
-            // nearest the node: exact for a surface linear over the cell
-            let window = |m: usize| -> Vec<(isize, f64)> {
-                let m = m.max(1) as isize;
-                if m % 2 == 1 {
-                    (-(m / 2)..=m / 2).map(|o| (o, 1.0)).collect()
+        // trapezoidal weights over a window of m sample spacings centred on the sample
+        // nearest the node: exact for a surface linear over the cell
+        let window = |m: usize| -> Vec<(isize, f64)> {
+            let m = m.max(1) as isize;
+            if m % 2 == 1 {
+                (-(m / 2)..=m / 2).map(|o| (o, 1.0)).collect()
+            } else {
+                (-(m / 2)..=m / 2)
+                    .map(|o| (o, if o.abs() == m / 2 { 0.5 } else { 1.0 }))
+                    .collect()
+            }
+        };
+        if sampling == PavementSampling::CellAverage && !t.grid.is_uniform() {
+            // the film rows' surfaces averaged across their cells (as on a uniform grid), at
+            // the surface's own spacing over the whole strip and half a cell beyond its ends
+            let wy = window(my);
+            let across: f64 = wy.iter().map(|w| w.1).sum();
+            let a = t.scales.a;
+            let half = |i: usize| 0.5 * a * t.grid.spacing(i);
+            let last = nxn - 1;
+            let windows: Vec<(f64, f64)> = (0..nxn)
+                .map(|i| {
+                    let xi = (t.grid.x(i) - t.grid.x0) * a;
+                    let lo = half(if i == 0 { 0 } else { i - 1 });
+                    let hi = half(if i == last { last - 1 } else { i });
+                    (xi - lo, xi + hi)
+                })
+                .collect();
+            let reach = windows[last].1 + (substeps * steps) as f64 * travel + hx;
+            let k0 = (windows[0].0 - hx) / d;
+            let k0 = k0.floor() as isize - 1;
+            let len = ((reach / d).ceil() as isize + 2 - k0) as usize;
+            let (sx, sy) = (
+                nx as isize * (2 + (-k0) / nx as isize),
+                ny as isize * (1 + my as isize),
+            );
+            let mut rows = Vec::with_capacity(len * nyn);
+            let mut integral = Vec::with_capacity(len * nyn);
+            for j in 0..nyn {
+                let cj = if ny == 1 {
+                    0
                 } else {
-                    (-(m / 2)..=m / 2)
-                        .map(|o| (o, if o.abs() == m / 2 { 0.5 } else { 1.0 }))
-                        .collect()
+                    (j as f64 * hy / d).round() as isize
+                };
+                let mut sum = 0.0;
+                for k in 0..len as isize {
+                    let ci = sx + k0 + k;
+                    let z = wy
+                        .iter()
+                        .map(|&(b, vb)| vb * at(ci as usize, (sy + cj + b) as usize))
+                        .sum::<f64>()
+                        / across;
+                    let r = (z - mean) / t.scales.gap();
+                    if k > 0 {
+                        sum += 0.5 * d * (rows[rows.len() - 1] + r);
+                    }
+                    rows.push(r);
+                    integral.push(sum);
                 }
+            }
+            let w = CellWindows {
+                spacing: d,
+                origin: k0 as f64 * d,
+                len,
+                heights: rows,
+                integral,
+                windows,
+                travel,
             };
+            for j in 0..nyn {
+                for c in 0..columns {
+                    let xi = c as f64 * travel;
+                    heights.push(w.mean(j, xi - 0.5 * hx, xi + 0.5 * hx));
+                }
+            }
+            return Ok(Strip {
+                columns,
+                heights,
+                substeps,
+                windows: Some(w),
+            });
+        }
+        if sampling == PavementSampling::CellAverage && (mx > 1 || my > 1) {
             let (wx, wy) = (window(mx), window(my));
             let total: f64 =
                 wx.iter().map(|w| w.1).sum::<f64>() * wy.iter().map(|w| w.1).sum::<f64>();
@@ -758,6 +909,7 @@ impl Strip {
                 columns,
                 heights,
                 substeps,
+                windows: None,
             });
         }
         for j in 0..nyn {
@@ -775,6 +927,7 @@ impl Strip {
             columns,
             heights,
             substeps,
+            windows: None,
         })
     }
 }
@@ -975,7 +1128,7 @@ mod tests {
     /// On a graded grid each node sees the strip interpolated at its own position moved by
     /// the pavement's travel: a pavement linear along x (and across) is seen exactly (linear
     /// interpolation of linear data: round-off, 1e-12 of the largest height) at every
-    /// sub-step, two sub-steps per cell; cell-average sampling is refused there by name.
+    /// sub-step, two sub-steps per cell.
     #[test]
     fn a_graded_grid_sees_the_pavement_at_its_nodes() {
         use crate::surface::{Profile, Surface};
@@ -997,6 +1150,7 @@ mod tests {
                 .flat_map(|j| (0..columns).map(move |c| height(c as f64, j)))
                 .collect(),
             substeps: m,
+            windows: None,
         };
         let largest = height(columns as f64, 0);
         for sub in 0..=m * steps {
@@ -1019,12 +1173,95 @@ mod tests {
             z: (0..4000).map(|i| 1e-4 * (i as f64 * 0.01).sin()).collect(),
         });
         assert!(Strip::from_surface_with(&profile, &t, steps, PavementSampling::Point, m).is_ok());
-        match Strip::from_surface_with(&profile, &t, steps, PavementSampling::CellAverage, m) {
-            Err(WetError::InvalidInput { parameter, .. }) => {
-                assert_eq!(parameter, "grading.finest_ratio")
+    }
+
+    /// Cell averages on a graded grid (session 20, [`CellWindows`]): node i at every sub-step
+    /// sees the mean of the pavement over its own control volume moved with the pavement.
+    /// Over a cosine of wavelength 7 mean cells sampled at 1/40 of a cell the mean over
+    /// [a, b] is $A(\sin kb - \sin ka)/(k(b - a))$; the windows integrate the samples' linear
+    /// interpolant exactly, whose pointwise error is at most $d^2\max|z''|/8 = A(kd)^2/8$
+    /// (6e-5 A here), so every node's mean is within that of the closed form. The strip's
+    /// columns are the mean-cell averages, and the fine cells of the zone see more of a
+    /// short wave than the coarse ones.
+    #[test]
+    fn graded_cell_average_is_the_mean_over_each_control_volume() {
+        use crate::surface::{Profile, Surface};
+        let mut p = crate::test_problems::tire_film(12, 30.0 * crate::units::MPH, 1e-3);
+        p.cells_y = 4;
+        p.grading = Some(crate::wet::GradingParams {
+            centre: -0.05,
+            width: 0.01,
+            finest_ratio: 0.2,
+        });
+        let t = TireFilm::new(&p).unwrap();
+        let (steps, m) = (5, 2);
+        let (nxn, nyn) = t.grid.shape();
+        let a = t.scales.a;
+        let hx = t.grid.dx() * a;
+        let d = hx / 40.0;
+        let wave = |cells: f64| {
+            let k = 2.0 * std::f64::consts::PI / (cells * hx);
+            // whole periods (the strip wraps over the profile's end)
+            let period = (cells * 40.0).round() as usize;
+            let n = period * (1 + 40 * 30 / period);
+            let z: Vec<f64> = (0..n).map(|i| 1e-4 * (k * i as f64 * d).cos()).collect();
+            let mean = z.iter().sum::<f64>() / n as f64;
+            (Surface::Profile(Profile { dx: d, z }), k, mean)
+        };
+        let (surface, k, mean) = wave(7.0);
+        let strip = Strip::from_surface_with(&surface, &t, steps, PavementSampling::CellAverage, m)
+            .unwrap();
+        let amplitude = 1e-4 / t.scales.gap();
+        let bound = amplitude * (k * d).powi(2) / 8.0;
+        assert!(bound < 1e-4 * amplitude);
+        let exact = |lo: f64, hi: f64| {
+            (1e-4 * ((k * hi).sin() - (k * lo).sin()) / (k * (hi - lo)) - mean) / t.scales.gap()
+        };
+        for sub in 0..=m * steps {
+            let r = strip.at_substep(&t, steps, sub);
+            let shift = (m * steps - sub) as f64 * hx / m as f64;
+            for i in 0..nxn {
+                let xi = (t.grid.x(i) - t.grid.x0) * a + shift;
+                let lo = 0.5 * a * t.grid.spacing(if i == 0 { 0 } else { i - 1 });
+                let hi = 0.5 * a * t.grid.spacing(if i == nxn - 1 { nxn - 2 } else { i });
+                let want = exact(xi - lo, xi + hi);
+                for j in 0..nyn {
+                    let got = r[j * nxn + i];
+                    assert!(
+                        (got - want).abs() <= bound,
+                        "sub-step {sub} node ({i}, {j}): {got} against {want} (bound {bound:e})"
+                    );
+                }
             }
-            other => panic!("{other:?}"),
         }
+        for c in 0..strip.columns {
+            let xi = c as f64 * hx / m as f64;
+            let want = exact(xi - 0.5 * hx, xi + 0.5 * hx);
+            assert!((strip.heights[c] - want).abs() <= bound, "column {c}");
+        }
+        // a wave of one mean cell: the coarse cells average most of it away, the zone's cells
+        // (a fifth of the mean cell at the finest) keep most of it
+        let (short, _, _) = wave(1.0);
+        let strip =
+            Strip::from_surface_with(&short, &t, steps, PavementSampling::CellAverage, m).unwrap();
+        let finest = (0..nxn - 1)
+            .min_by(|&i, &j| t.grid.spacing(i).total_cmp(&t.grid.spacing(j)))
+            .unwrap();
+        let coarsest = (0..nxn - 1)
+            .max_by(|&i, &j| t.grid.spacing(i).total_cmp(&t.grid.spacing(j)))
+            .unwrap();
+        let seen = |i: usize| {
+            (0..=m * steps)
+                .map(|sub| strip.at_substep(&t, steps, sub)[i].abs())
+                .fold(0.0f64, f64::max)
+        };
+        assert!(
+            seen(finest) > 0.5 * amplitude && seen(coarsest) < 0.3 * amplitude,
+            "finest cell sees {:e}, coarsest {:e} of {amplitude:e}",
+            seen(finest),
+            seen(coarsest)
+        );
+        assert!(strip.resolved_rms(&t, steps) > 0.0);
     }
 
     /// Cell-average sampling removes roughness finer than the film grid and keeps what the
