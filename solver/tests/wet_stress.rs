@@ -47,6 +47,8 @@ fn typed(e: &WetError) -> Result<(), TestCaseError> {
             typed(march)
         }
         WetError::Singular { .. } => Ok(()),
+        // the stress runs do not probe for a graded zone
+        WetError::NoInletZone { .. } => Err(TestCaseError::fail(format!("no probe asked: {e}"))),
         WetError::InvalidInput { .. } => {
             Err(TestCaseError::fail(format!("valid input refused: {e}")))
         }

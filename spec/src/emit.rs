@@ -315,7 +315,10 @@ fn wet_value(sc: &Scene) -> Value {
             "grading",
             w.grading.map(|g| {
                 M::new()
-                    .put("at", q(g.at, D::Length))
+                    .put(
+                        "at",
+                        g.at.map_or_else(|| Value::String("auto".into()), |x| q(x, D::Length)),
+                    )
                     .put("width", q(g.width, D::Length))
                     .put("finest_ratio", q(g.finest_ratio, D::Dimensionless))
                     .done()

@@ -110,8 +110,9 @@ pub enum WetGeometry {
 /// `numerics.wet.grading` resolved (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WetGrading {
-    /// Zone centre, x from the patch centre (m).
-    pub at: f64,
+    /// Zone centre, x from the patch centre (m); `None` = `auto`: located per speed by the
+    /// probe film of `skid_solver::wet::inlet_zone` (session 20).
+    pub at: Option<f64>,
     /// Zone width (m).
     pub width: f64,
     /// Finest cell over the uniform cell.
@@ -366,7 +367,10 @@ fn resolve_wet_numerics(
                     req(qty(r.as_ref(), &path)?, &path)
                 };
                 let grading = WetGrading {
-                    at: need(&g.at, "at")?,
+                    at: match &g.at {
+                        Some(RawQuantity::Text(t)) if t.trim() == "auto" => None,
+                        other => Some(need(other, "at")?),
+                    },
                     width: need(&g.width, "width")?,
                     finest_ratio: need(&g.finest_ratio, "finest_ratio")?,
                 };
@@ -1281,11 +1285,14 @@ pub fn resolve(raw: &RawScene, base_dir: Option<&Path>) -> Result<Scene, SpecErr
             let outlet = 0.5 * t.patch_length;
             // the solver's own construction, in metres (the map is scale-free)
             use skid_solver::wet::{Cluster, ClusterError};
-            match Cluster::new(-inlet, outlet, g.at, g.width, g.finest_ratio, numerics.wet.grid) {
+            // an `auto` zone is placed per speed by the probe; its finest ratio is checked
+            // against a zone in the middle of the domain, where the zone's share is largest
+            let at = g.at.unwrap_or(0.5 * (outlet - inlet));
+            match Cluster::new(-inlet, outlet, at, g.width, g.finest_ratio, numerics.wet.grid) {
                 Err(ClusterError::CentreOutside) => {
                     return Err(SpecError::invalid(
                         "numerics.wet.grading.at",
-                        format!("{} mm", g.at * 1e3),
+                        format!("{} mm", at * 1e3),
                         format!(
                             "a point inside the film domain, between {:.3} mm (−inlet_length) and {:.3} mm (half the patch length), exclusive",
                             -inlet * 1e3,

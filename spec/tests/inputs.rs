@@ -684,7 +684,7 @@ fn grid_across_is_a_tire_setting() {
 /// scene reads back the same; each field required and bounded; the cluster point inside the
 /// film domain (the tire here: 4826 N, 24 psi, 80 mm wide → patch 365 mm, domain ±182 mm);
 /// refused for the validation pads; taken with cell-average sampling (session 20; refused
-/// until then).
+/// until then); `at: auto` resolves to no centre (the probe places it) and reads back.
 #[test]
 fn grading_is_a_tire_setting_inside_the_film_domain() {
     let tire = |extra: &str| {
@@ -699,7 +699,7 @@ fn grading_is_a_tire_setting_inside_the_film_domain() {
     )
     .unwrap();
     let g = s.base.numerics.wet.grading.unwrap();
-    assert!((g.at + 0.05).abs() < 1e-15 && (g.finest_ratio - 0.1).abs() < 1e-15);
+    assert!((g.at.unwrap() + 0.05).abs() < 1e-15 && (g.finest_ratio - 0.1).abs() < 1e-15);
     assert!((g.width - 0.003).abs() < 1e-15);
     let b = load_str(&skid_spec::emit::resolved_yaml(&s, "t"), None).unwrap();
     assert_eq!(s, b);
@@ -746,6 +746,25 @@ fn grading_is_a_tire_setting_inside_the_film_domain() {
         None
     )
     .is_ok());
+    // `at: auto` (session 20): located per speed by the probe film; emitted as `auto`
+    let auto = load_str(
+        &tire(", grading: { at: auto, width: 3 mm, finest_ratio: 0.1 }"),
+        None,
+    )
+    .unwrap();
+    assert_eq!(auto.base.numerics.wet.grading.unwrap().at, None);
+    let yaml = skid_spec::emit::resolved_yaml(&auto, "t");
+    assert!(yaml.contains("at: auto"), "{yaml}");
+    assert_eq!(load_str(&yaml, None).unwrap(), auto);
+    expect(
+        &tire(", grading: { at: ahead, width: 3 mm, finest_ratio: 0.1 }"),
+        &["numerics.wet.grading.at", "ahead"],
+    );
+    // an auto zone's finest ratio is checked as a zone in the middle of the domain
+    expect(
+        &tire(", grading: { at: auto, width: 3 mm, finest_ratio: 0.01 }"),
+        &["numerics.wet.grading.finest_ratio", "0.01", "above 0.0146"],
+    );
     // cell averages over each node's own control volume (session 20)
     let c = load_str(
         &tire(", pavement_sampling: cell_average, grading: { at: -50 mm, width: 3 mm, finest_ratio: 0.1 }"),

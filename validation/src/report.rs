@@ -631,6 +631,9 @@ fn wet_failure(e: &skid_solver::wet::WetError) -> Value {
             "march": wet_failure(march),
         }),
         WetError::Singular { reason } => json!({ "kind": "singular", "reason": reason }),
+        WetError::NoInletZone { largest_rise } => {
+            json!({ "kind": "no_inlet_zone", "largest_rise_pa_per_m": largest_rise })
+        }
         WetError::InvalidInput {
             parameter,
             value,

@@ -583,6 +583,7 @@ fn failed_where(e: &skid_solver::wet::WetError) -> String {
         }
         WetError::MarchFailed { steps, .. } => format!("pseudo-transient march, {steps} steps"),
         WetError::Singular { .. } => "singular Jacobian".into(),
+        WetError::NoInletZone { .. } => "the graded zone's probe film (no pressure rise)".into(),
         WetError::InvalidInput { parameter, .. } => format!("invalid {parameter}"),
     }
 }

@@ -50,6 +50,9 @@ pub struct WetPoint {
     /// Power balance of the converged film (`dissipation_w`, `energy_balance_error`; a
     /// transient's over its averaged steps).
     pub energy: Option<EnergyBalance>,
+    /// Centre of the graded grid's zone (m; `grading_at_mm`): the scene's, or the probe's at
+    /// this speed for `at: auto`; `None` on a uniform grid.
+    pub zone_at: Option<f64>,
 }
 
 /// Nodal film at one instant (SI units).
@@ -141,11 +144,41 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
         } else {
             FaceConductance::LinearGap
         },
-        grading: w.grading.map(|g| skid_solver::wet::GradingParams {
-            centre: g.at,
-            width: g.width,
-            finest_ratio: g.finest_ratio,
+        // an `auto` zone is placed by `film_params`, which probes the uniform film first
+        grading: w.grading.and_then(|g| {
+            g.at.map(|at| skid_solver::wet::GradingParams {
+                centre: at,
+                width: g.width,
+                finest_ratio: g.finest_ratio,
+            })
         }),
+    }
+}
+
+/// The film problem of a scene at sliding speed `speed` with its graded zone in place: the
+/// scene's own, or for `numerics.wet.grading.at: auto` the inlet zone the probe film at this
+/// speed locates ([`skid_solver::wet::inlet_zone`], solved with `steady`), and the zone's
+/// centre (m) when the grid is graded.
+pub fn film_params(
+    scene: &Scene,
+    speed: f64,
+    steady: &SteadySettings,
+) -> Result<(TireFilmParams, Option<f64>), WetError> {
+    let mut p = params(scene, speed);
+    match scene.numerics.wet.grading {
+        None => Ok((p, None)),
+        Some(g) => {
+            let at = match g.at {
+                Some(at) => at,
+                None => skid_solver::wet::inlet_zone(&p, steady)?.at,
+            };
+            p.grading = Some(skid_solver::wet::GradingParams {
+                centre: at,
+                width: g.width,
+                finest_ratio: g.finest_ratio,
+            });
+            Ok((p, Some(at)))
+        }
     }
 }
 
@@ -196,13 +229,34 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
         .par_iter()
         .map(|&v| {
             let speed = v * slip;
-            let t = TireFilm::new(&params(scene, speed))?;
-            let cells = (t.grid.nx, t.grid.ny);
             let transient_run = w.steps > 0 && w.roughness;
+            let (steady_settings, settings) = settings(scene, w.grid, w.steps);
+            let (p, zone_at) = match film_params(scene, speed, &steady_settings) {
+                Ok(pz) => pz,
+                // the zone's probe failed: this speed's row, not the scene
+                Err(e) => {
+                    return Ok(WetPoint {
+                        speed,
+                        forces: None,
+                        drag_std_error: None,
+                        iterations: e.iterations(),
+                        error: Some(e),
+                        field: None,
+                        cells: (w.grid, w.grid_across.unwrap_or(w.grid)),
+                        steps: if transient_run { w.steps } else { 0 },
+                        mass_error: None,
+                        resolved_roughness: 0.0,
+                        halving: None,
+                        energy: None,
+                        zone_at: None,
+                    })
+                }
+            };
+            let t = TireFilm::new(&p)?;
+            let cells = (t.grid.nx, t.grid.ny);
             let mut resolved = 0.0;
             let mut halving = None;
             let mut energy = None;
-            let (steady_settings, settings) = settings(scene, t.grid.nx, w.steps);
             let outcome = if transient_run {
                 let sampling = if w.pavement_sampling == "cell_average" {
                     PavementSampling::CellAverage
@@ -267,6 +321,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     resolved_roughness: resolved,
                     halving,
                     energy,
+                    zone_at,
                 },
                 Err(e) => WetPoint {
                     speed,
@@ -281,6 +336,7 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     resolved_roughness: resolved,
                     halving: None,
                     energy: None,
+                    zone_at,
                 },
             })
         })
@@ -354,6 +410,11 @@ pub fn tables(
     if displacement.is_some() {
         columns.push("inertial_drag_n");
     }
+    // a graded grid's zone centre: the scene's, or the probe's per speed (`at: auto`)
+    let graded = scene.numerics.wet.grading.is_some();
+    if graded {
+        columns.push("grading_at_mm");
+    }
     let mut t = Table::new("wet", &columns);
     let rms = roughness(scene, surface);
     for (k, p) in points.iter().enumerate() {
@@ -410,6 +471,9 @@ pub fn tables(
                 )
                 .into(),
             );
+        }
+        if graded {
+            row.push(p.zone_at.map_or(Cell::Missing, |x| (x * 1e3).into()));
         }
         t.push(row);
     }

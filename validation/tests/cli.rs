@@ -1292,6 +1292,51 @@ fn grid_across_sets_the_cells_across() {
     assert_eq!(col("converged"), "true");
 }
 
+/// `numerics.wet.grading.at: auto` (session 20): the zone is the probe film's steepest pressure
+/// rise at each point (`skid_solver::wet::inlet_zone`), written as `grading_at_mm` and kept as
+/// `auto` in the resolved scene. On `wet-smooth-65mph-graded` at `ci` both a soft (18 psi) and a
+/// hard (35 psi) tire converge, each zone lies inside its film domain (−inlet, L/2; the inlet
+/// is half the patch ahead of the centre), and the harder tire's shorter patch (L ∝ 1/p) puts
+/// its zone nearer the patch centre.
+#[test]
+fn an_auto_zone_follows_the_tire() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = canonical_scene("wet-smooth-65mph-graded");
+    let given = "grading: { at: -93 mm,";
+    assert!(scene.contains(given) && scene.contains("inflation: 25 psi"));
+    let auto = scene.replace(given, "grading: { at: auto,");
+    let zone = |psi: u32| {
+        let text = auto.replace("inflation: 25 psi", &format!("inflation: {psi} psi"));
+        let row = first_wet_row(
+            dir.path(),
+            &format!("p{psi}"),
+            "wet-smooth-65mph-graded",
+            &text,
+        );
+        assert_eq!(cell(&row, "converged"), "true", "{psi} psi");
+        let resolved = std::fs::read_to_string(dir.path().join(format!(
+            "p{psi}/wet-smooth-65mph-graded/scene.resolved.yaml"
+        )))
+        .unwrap();
+        assert!(resolved.contains("at: auto"), "{resolved}");
+        cell(&row, "grading_at_mm").parse::<f64>().unwrap()
+    };
+    // the membrane patch L = F/(p B) (mm): 4850 N over 80 mm
+    let half_patch = |psi: f64| 0.5 * 4850.0 / (psi * 6894.757 * 0.08) * 1e3;
+    let (soft, hard) = (zone(18), zone(35));
+    for (x, psi) in [(soft, 18.0), (hard, 35.0)] {
+        assert!(
+            -half_patch(psi) < x && x < 0.0,
+            "{psi} psi: zone at {x} mm, half patch {} mm",
+            half_patch(psi)
+        );
+    }
+    assert!(
+        hard.abs() < soft.abs(),
+        "18 psi at {soft} mm, 35 psi at {hard} mm"
+    );
+}
+
 /// Cell-average sampling on a graded grid (session 20): the default scene (`lwst-wet-field`,
 /// cell-averaged field pavement) at `ci` with a zone at its inlet (−93 mm, 20 mm wide, finest
 /// cell 0.3 of the mean) converges with its water account closed, and its nodes see more of

@@ -61,6 +61,11 @@ pub enum WetError {
     #[error("wet tire film: singular Jacobian ({reason})")]
     Singular { reason: String },
 
+    /// The probe film of [`crate::wet::inlet_zone::inlet_zone`] has no pressure rise along its
+    /// centre row (no film to refine the grid for).
+    #[error("wet tire film: the probe film has no pressure rise to place the inlet zone at (largest ∂p/∂x = {largest_rise:e} Pa/m)")]
+    NoInletZone { largest_rise: f64 },
+
     /// The set-up is not a valid problem (a message names the parameter).
     #[error("wet tire film: {parameter} = {value} is invalid: {allowed}")]
     InvalidInput {
@@ -90,7 +95,9 @@ impl WetError {
                 continuation,
                 march,
             } => continuation.iterations() + march.iterations(),
-            WetError::Singular { .. } | WetError::InvalidInput { .. } => 0,
+            WetError::Singular { .. }
+            | WetError::InvalidInput { .. }
+            | WetError::NoInletZone { .. } => 0,
         }
     }
 }
