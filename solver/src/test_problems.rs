@@ -190,6 +190,78 @@ pub fn inlet_zone_grading() -> crate::wet::GradingParams {
     }
 }
 
+/// The graded cell-average case (session 20): a 12-cell tire film (30 mph, 1 mm of water; 4
+/// cells across) refined about x = −50 mm (10 mm wide, finest cell 0.2 of the mean), over a
+/// cosine profile of amplitude 0.1 mm and wavelength `cells_per_wave` mean cells, sampled at
+/// 1/40 of a cell over whole periods (the strip wraps over the profile's end), for 5 steps of 2
+/// sub-steps, cell-averaged ([`crate::wet::transient::CellWindows`]). Returns the film, the
+/// strip, the steps, the wavenumber k (1/m), the sample spacing d (m) and the profile's mean
+/// (m): node i at sub-step s must see the mean of A cos(kξ) over its control volume moved by
+/// (m·steps − s)·Δx̄/m, $A(\sin kb - \sin ka)/(k(b - a))$, to within the linear interpolant's
+/// error bound $A(kd)^2/8$.
+pub fn graded_cosine_strip(
+    cells_per_wave: f64,
+) -> (
+    crate::wet::TireFilm,
+    crate::wet::transient::Strip,
+    usize,
+    f64,
+    f64,
+    f64,
+) {
+    use crate::surface::{Profile, Surface};
+    use crate::wet::transient::{PavementSampling, Strip};
+    let mut p = tire_film(12, 30.0 * crate::units::MPH, 1e-3);
+    p.cells_y = 4;
+    p.grading = Some(crate::wet::GradingParams {
+        centre: -0.05,
+        width: 0.01,
+        finest_ratio: 0.2,
+    });
+    let t = crate::wet::TireFilm::new(&p).expect("a valid graded film");
+    let (steps, m) = (5, 2);
+    let hx = t.grid.dx() * t.scales.a;
+    let d = hx / 40.0;
+    let k = 2.0 * PI / (cells_per_wave * hx);
+    let period = (cells_per_wave * 40.0).round() as usize;
+    let n = period * (1 + 40 * 30 / period);
+    let z: Vec<f64> = (0..n).map(|i| 1e-4 * (k * i as f64 * d).cos()).collect();
+    let mean = z.iter().sum::<f64>() / n as f64;
+    let surface = Surface::Profile(Profile { dx: d, z });
+    let strip = Strip::from_surface_with(&surface, &t, steps, PavementSampling::CellAverage, m)
+        .expect("a valid strip");
+    (t, strip, steps, k, d, mean)
+}
+
+/// The largest error of [`graded_cosine_strip`]'s node means against the closed form, over
+/// every node, row and sub-step, as a fraction of the interpolation bound A(kd)²/8 (≤ 1 when
+/// each window integrates the samples' linear interpolant exactly).
+pub fn graded_cell_average_error(cells_per_wave: f64) -> f64 {
+    let (t, strip, steps, k, d, mean) = graded_cosine_strip(cells_per_wave);
+    let amplitude = 1e-4;
+    let bound = amplitude * (k * d).powi(2) / 8.0 / t.scales.gap();
+    let exact = |lo: f64, hi: f64| {
+        (amplitude * ((k * hi).sin() - (k * lo).sin()) / (k * (hi - lo)) - mean) / t.scales.gap()
+    };
+    let (nxn, nyn) = t.grid.shape();
+    let (a, hx, m) = (t.scales.a, t.grid.dx() * t.scales.a, strip.substeps);
+    let mut worst = 0.0f64;
+    for sub in 0..=m * steps {
+        let r = strip.at_substep(&t, steps, sub);
+        let shift = (m * steps - sub) as f64 * hx / m as f64;
+        for i in 0..nxn {
+            let xi = (t.grid.x(i) - t.grid.x0) * a + shift;
+            let lo = 0.5 * a * t.grid.spacing(if i == 0 { 0 } else { i - 1 });
+            let hi = 0.5 * a * t.grid.spacing(if i == nxn - 1 { nxn - 2 } else { i });
+            let want = exact(xi - lo, xi + hi);
+            for j in 0..nyn {
+                worst = worst.max((r[j * nxn + i] - want).abs() / bound);
+            }
+        }
+    }
+    worst
+}
+
 /// [`smooth_power_balance`] on a grid refined along x by `grading` (`None`: uniform).
 pub fn smooth_power_balance_graded(
     cells: usize,

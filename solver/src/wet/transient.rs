@@ -1176,80 +1176,33 @@ mod tests {
     }
 
     /// Cell averages on a graded grid (session 20, [`CellWindows`]): node i at every sub-step
-    /// sees the mean of the pavement over its own control volume moved with the pavement.
-    /// Over a cosine of wavelength 7 mean cells sampled at 1/40 of a cell the mean over
-    /// [a, b] is $A(\sin kb - \sin ka)/(k(b - a))$; the windows integrate the samples' linear
-    /// interpolant exactly, whose pointwise error is at most $d^2\max|z''|/8 = A(kd)^2/8$
-    /// (6e-5 A here), so every node's mean is within that of the closed form. The strip's
-    /// columns are the mean-cell averages, and the fine cells of the zone see more of a
-    /// short wave than the coarse ones.
+    /// sees the mean of the pavement over its own control volume moved with the pavement
+    /// (`test_problems::graded_cosine_strip`: a cosine of 7 mean cells sampled at 1/40 of a
+    /// cell): within the linear interpolant's bound A(kd)²/8 (6e-5 A) of the closed form at
+    /// every node (`graded_cell_average_error` ≤ 1). The strip's columns are the mean-cell
+    /// averages, and the zone's fine cells keep a one-cell wave that the coarse cells average
+    /// away.
     #[test]
     fn graded_cell_average_is_the_mean_over_each_control_volume() {
-        use crate::surface::{Profile, Surface};
-        let mut p = crate::test_problems::tire_film(12, 30.0 * crate::units::MPH, 1e-3);
-        p.cells_y = 4;
-        p.grading = Some(crate::wet::GradingParams {
-            centre: -0.05,
-            width: 0.01,
-            finest_ratio: 0.2,
-        });
-        let t = TireFilm::new(&p).unwrap();
-        let (steps, m) = (5, 2);
-        let (nxn, nyn) = t.grid.shape();
-        let a = t.scales.a;
-        let hx = t.grid.dx() * a;
-        let d = hx / 40.0;
-        let wave = |cells: f64| {
-            let k = 2.0 * std::f64::consts::PI / (cells * hx);
-            // whole periods (the strip wraps over the profile's end)
-            let period = (cells * 40.0).round() as usize;
-            let n = period * (1 + 40 * 30 / period);
-            let z: Vec<f64> = (0..n).map(|i| 1e-4 * (k * i as f64 * d).cos()).collect();
-            let mean = z.iter().sum::<f64>() / n as f64;
-            (Surface::Profile(Profile { dx: d, z }), k, mean)
-        };
-        let (surface, k, mean) = wave(7.0);
-        let strip = Strip::from_surface_with(&surface, &t, steps, PavementSampling::CellAverage, m)
-            .unwrap();
-        let amplitude = 1e-4 / t.scales.gap();
-        let bound = amplitude * (k * d).powi(2) / 8.0;
-        assert!(bound < 1e-4 * amplitude);
-        let exact = |lo: f64, hi: f64| {
-            (1e-4 * ((k * hi).sin() - (k * lo).sin()) / (k * (hi - lo)) - mean) / t.scales.gap()
-        };
-        for sub in 0..=m * steps {
-            let r = strip.at_substep(&t, steps, sub);
-            let shift = (m * steps - sub) as f64 * hx / m as f64;
-            for i in 0..nxn {
-                let xi = (t.grid.x(i) - t.grid.x0) * a + shift;
-                let lo = 0.5 * a * t.grid.spacing(if i == 0 { 0 } else { i - 1 });
-                let hi = 0.5 * a * t.grid.spacing(if i == nxn - 1 { nxn - 2 } else { i });
-                let want = exact(xi - lo, xi + hi);
-                for j in 0..nyn {
-                    let got = r[j * nxn + i];
-                    assert!(
-                        (got - want).abs() <= bound,
-                        "sub-step {sub} node ({i}, {j}): {got} against {want} (bound {bound:e})"
-                    );
-                }
-            }
-        }
+        assert!(crate::test_problems::graded_cell_average_error(7.0) <= 1.0);
+        let (t, strip, _, k, d, mean) = crate::test_problems::graded_cosine_strip(7.0);
+        let (hx, m) = (t.grid.dx() * t.scales.a, strip.substeps);
+        let bound = 1e-4 * (k * d).powi(2) / 8.0 / t.scales.gap();
         for c in 0..strip.columns {
-            let xi = c as f64 * hx / m as f64;
-            let want = exact(xi - 0.5 * hx, xi + 0.5 * hx);
+            let (lo, hi) = (
+                c as f64 * hx / m as f64 - 0.5 * hx,
+                c as f64 * hx / m as f64 + 0.5 * hx,
+            );
+            let want =
+                (1e-4 * ((k * hi).sin() - (k * lo).sin()) / (k * hx) - mean) / t.scales.gap();
             assert!((strip.heights[c] - want).abs() <= bound, "column {c}");
         }
-        // a wave of one mean cell: the coarse cells average most of it away, the zone's cells
-        // (a fifth of the mean cell at the finest) keep most of it
-        let (short, _, _) = wave(1.0);
-        let strip =
-            Strip::from_surface_with(&short, &t, steps, PavementSampling::CellAverage, m).unwrap();
-        let finest = (0..nxn - 1)
-            .min_by(|&i, &j| t.grid.spacing(i).total_cmp(&t.grid.spacing(j)))
-            .unwrap();
-        let coarsest = (0..nxn - 1)
-            .max_by(|&i, &j| t.grid.spacing(i).total_cmp(&t.grid.spacing(j)))
-            .unwrap();
+        let (t, strip, steps, _, _, _) = crate::test_problems::graded_cosine_strip(1.0);
+        let amplitude = 1e-4 / t.scales.gap();
+        let nxn = t.grid.shape().0;
+        let by_width = |i: &usize, j: &usize| t.grid.spacing(*i).total_cmp(&t.grid.spacing(*j));
+        let finest = (0..nxn - 1).min_by(by_width).unwrap();
+        let coarsest = (0..nxn - 1).max_by(by_width).unwrap();
         let seen = |i: usize| {
             (0..=m * steps)
                 .map(|sub| strip.at_substep(&t, steps, sub)[i].abs())
