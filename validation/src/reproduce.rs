@@ -1079,7 +1079,8 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
 /// 30 mph; the §3.6 pavement and 1 mm of water of `wet-speed`) against the grid (a, the
 /// steps one domain crossing plus 8, or 1500 at the full level) and against the number of
 /// time steps at a fixed grid (b). The dissertation's ladders (grid 25–201; 250–3000 steps
-/// on 100 cells) are out of reach: 100² × 1500 would take about half an hour per point
+/// on 100 cells) are out of reach: the 100² × 1500 point at 30 mph stalled at step 137 after
+/// 35 CPU-min (session 20, docs/performance.md; about 6 h per point if every step converged)
 /// (docs/models/wet.md, "§3.6 scenes' full level"). The full level runs the grid ladder from
 /// the dissertation's 25 cells to 64 (session 14: with the linear-gap face 50² and 64²
 /// converge on this pavement, 96 s and ≈ 5 min per point; until session 13 64² did not) with
