@@ -55,6 +55,34 @@ pub struct WetPoint {
     pub zone_at: Option<f64>,
 }
 
+impl WetPoint {
+    /// The row of a speed whose solve (or zone probe) failed with `error`.
+    fn failed(
+        speed: f64,
+        error: WetError,
+        cells: (usize, usize),
+        steps: usize,
+        resolved_roughness: f64,
+        zone_at: Option<f64>,
+    ) -> WetPoint {
+        WetPoint {
+            speed,
+            forces: None,
+            drag_std_error: None,
+            iterations: error.iterations(),
+            error: Some(error),
+            field: None,
+            cells,
+            steps,
+            mass_error: None,
+            resolved_roughness,
+            halving: None,
+            energy: None,
+            zone_at,
+        }
+    }
+}
+
 /// Nodal film at one instant (SI units).
 #[derive(Debug, Clone)]
 pub struct Field {
@@ -235,21 +263,14 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                 Ok(pz) => pz,
                 // the zone's probe failed: this speed's row, not the scene
                 Err(e) => {
-                    return Ok(WetPoint {
+                    return Ok(WetPoint::failed(
                         speed,
-                        forces: None,
-                        drag_std_error: None,
-                        iterations: e.iterations(),
-                        error: Some(e),
-                        field: None,
-                        cells: (w.grid, w.grid_across.unwrap_or(w.grid)),
-                        steps: if transient_run { w.steps } else { 0 },
-                        mass_error: None,
-                        resolved_roughness: 0.0,
-                        halving: None,
-                        energy: None,
-                        zone_at: None,
-                    })
+                        e,
+                        (w.grid, w.grid_across.unwrap_or(w.grid)),
+                        if transient_run { w.steps } else { 0 },
+                        0.0,
+                        None,
+                    ))
                 }
             };
             let t = TireFilm::new(&p)?;
@@ -323,21 +344,14 @@ pub fn run(scene: &Scene, surface: &Surface) -> Result<Vec<WetPoint>, WetError> 
                     energy,
                     zone_at,
                 },
-                Err(e) => WetPoint {
+                Err(e) => WetPoint::failed(
                     speed,
-                    forces: None,
-                    drag_std_error: None,
-                    iterations: e.iterations(),
-                    error: Some(e),
-                    field: None,
+                    e,
                     cells,
-                    steps: if transient_run { w.steps } else { 0 },
-                    mass_error: None,
-                    resolved_roughness: resolved,
-                    halving: None,
-                    energy: None,
+                    if transient_run { w.steps } else { 0 },
+                    resolved,
                     zone_at,
-                },
+                ),
             })
         })
         .collect()
