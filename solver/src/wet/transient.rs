@@ -147,23 +147,16 @@ impl Strip {
     /// [`CellWindows`], every node's window average at every whole step (a graded grid's
     /// fine cells see more of the texture than its coarse ones).
     pub fn resolved_rms(&self, t: &TireFilm, steps: usize) -> f64 {
-        let rms = |v: &mut dyn Iterator<Item = f64>| {
-            let (mut n, mut sum, mut sq) = (0.0, 0.0, 0.0);
-            for h in v {
-                n += 1.0;
-                sum += h;
-                sq += h * h;
-            }
-            let n: f64 = f64::max(n, 1.0);
-            let mean = sum / n;
-            (sq / n - mean * mean).max(0.0).sqrt()
+        let rms = |h: &[f64]| {
+            let n = h.len().max(1) as f64;
+            let mean = h.iter().sum::<f64>() / n;
+            (h.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()
         };
         if self.windows.is_none() {
-            let n = self.heights.len().max(1) as f64;
-            let mean = self.heights.iter().sum::<f64>() / n;
-            return (self.heights.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / n).sqrt();
+            return rms(&self.heights);
         }
-        rms(&mut (0..=steps).flat_map(|n| self.at(t, steps, n)))
+        let seen: Vec<f64> = (0..=steps).flat_map(|n| self.at(t, steps, n)).collect();
+        rms(&seen)
     }
 }
 
