@@ -16,7 +16,7 @@
 
 use super::error::WetError;
 use super::steady::{steady, Patterns, SteadySettings};
-use super::tire::{TireFilm, TireFilmParams};
+use super::tire::{FluxScheme, TireFilm, TireFilmParams};
 
 /// Cells along x of the probe film (skid's choice, session 20: the located point moves by
 /// 0.2 mm from 400 to 800 cells and by 3 mm from 100 to 400 on the field tire, see the
@@ -39,8 +39,9 @@ pub struct InletZone {
 }
 
 /// Locate the inlet zone of the film `params` describes: its steady film over the smooth
-/// pavement on a uniform [`PROBE_CELLS_X`] × [`PROBE_CELLS_Y`] grid (the grid, and any grading,
-/// of `params` replaced; every physical setting kept) solved with `settings`, and on the node
+/// pavement on a uniform [`PROBE_CELLS_X`] × [`PROBE_CELLS_Y`] grid with the first-order
+/// upwind wedge (the grid, any grading and the wedge of `params` replaced; every physical
+/// setting kept) solved with `settings`, and on the node
 /// row nearest the centre line the face between nodes i, i + 1 with the largest
 /// $(p_{i+1} - p_i)/(x_{i+1} - x_i)$; the zone is that face's midpoint. A probe that does not
 /// converge returns its typed error; a film with no pressure rise anywhere
@@ -49,10 +50,14 @@ pub fn inlet_zone(
     params: &TireFilmParams,
     settings: &SteadySettings,
 ) -> Result<InletZone, WetError> {
+    // the first-order wedge: on a uniform grid the second-order one falls to the floor
+    // solution of the smooth film (docs/models/wet.md, "Session 19"), whose pressure rise
+    // is not the inlet zone's
     let probe = TireFilmParams {
         cells_x: PROBE_CELLS_X,
         cells_y: PROBE_CELLS_Y,
         grading: None,
+        scheme: FluxScheme::Upwind,
         ..params.clone()
     };
     let t = TireFilm::new(&probe)?;
@@ -92,8 +97,8 @@ mod tests {
     /// 400-cell uniform film lies at −90.6 mm; the probe's face midpoint is within one probe
     /// cell (0.88 mm) of it, and where the film is (x < −L/2 + the inlet) — a point from which
     /// the canonical zone of `test_problems::inlet_zone_grading` (−93 mm, 2 mm wide) is at most
-    /// 2.5 mm away. A graded `params` is probed on the uniform grid (the grading is
-    /// replaced), so the answer does not depend on it.
+    /// 2.5 mm away. A graded or second-order `params` is probed on the uniform first-order
+    /// film (grading and wedge replaced), so the answer does not depend on them.
     #[test]
     fn the_probe_finds_the_inlet_zone() {
         let p = crate::test_problems::tire_film(40, 65.0 * crate::units::MPH, 1e-3);
@@ -111,5 +116,10 @@ mod tests {
             ..p.clone()
         };
         assert_eq!(inlet_zone(&graded, &settings).unwrap(), zone);
+        let second_order = TireFilmParams {
+            scheme: FluxScheme::Upwind2,
+            ..p
+        };
+        assert_eq!(inlet_zone(&second_order, &settings).unwrap(), zone);
     }
 }
