@@ -136,7 +136,9 @@ fn field(t: &TireFilm, step: usize, s: &FilmState, r: &[f64], mean_pressure: &[f
     }
 }
 
-/// The film problem of a scene at sliding speed `speed`.
+/// The film problem of a scene at sliding speed `speed`, with the scene's graded zone when
+/// it gives one (`grading.at` a length); an `auto` zone is left out here (uniform grid):
+/// [`film_params`] probes for it.
 pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
     let tire = scene
         .tire
