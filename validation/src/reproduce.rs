@@ -829,13 +829,13 @@ fn smooth_film(level: Level) -> Result<SmoothFilm, RunError> {
     let speed = sc.conditions.speeds[0] * sc.conditions.slip;
     let t0 = Instant::now();
     let fail = |e: skid_solver::wet::WetError| RunError::Golden(format!("wet-smooth-65mph: {e}"));
-    let (probe_settings, _) = crate::wet_tire::settings(sc, sc.numerics.wet.grid, 1);
-    let (params, _) = crate::wet_tire::film_params(sc, speed, &probe_settings).map_err(fail)?;
+    // one crossing of the domain plus a few steps, over the smooth pavement
+    let nx = sc.numerics.wet.grid;
+    let steps = nx + 4;
+    let (settings, transient_settings) = crate::wet_tire::settings(sc, nx, steps);
+    let (params, _) = crate::wet_tire::film_params(sc, speed, &settings).map_err(fail)?;
     let film = skid_solver::wet::TireFilm::new(&params).map_err(fail)?;
     let tol = sc.numerics.wet.tolerance;
-    // one crossing of the domain plus a few steps, over the smooth pavement
-    let steps = film.grid.nx + 4;
-    let (settings, transient_settings) = crate::wet_tire::settings(sc, film.grid.nx, steps);
     let r = vec![0.0; film.len()];
     let (steady_state, _) = steady(&film, &r, &settings, &mut Patterns::default()).map_err(fail)?;
     let (nxn, nyn) = film.grid.shape();

@@ -175,13 +175,16 @@ pub fn params(scene: &Scene, speed: f64) -> TireFilmParams {
             FaceConductance::LinearGap
         },
         // an `auto` zone is placed by `film_params`, which probes the uniform film first
-        grading: w.grading.and_then(|g| {
-            g.at.map(|at| skid_solver::wet::GradingParams {
-                centre: at,
-                width: g.width,
-                finest_ratio: g.finest_ratio,
-            })
-        }),
+        grading: w.grading.and_then(|g| g.at.map(|at| zone_grading(&g, at))),
+    }
+}
+
+/// The solver's grading of the scene's zone `g` centred at `at` (m).
+fn zone_grading(g: &skid_spec::resolve::WetGrading, at: f64) -> skid_solver::wet::GradingParams {
+    skid_solver::wet::GradingParams {
+        centre: at,
+        width: g.width,
+        finest_ratio: g.finest_ratio,
     }
 }
 
@@ -197,18 +200,14 @@ pub fn film_params(
     let mut p = params(scene, speed);
     match scene.numerics.wet.grading {
         None => Ok((p, None)),
-        Some(g) => {
-            let at = match g.at {
-                Some(at) => at,
-                None => skid_solver::wet::inlet_zone(&p, steady)?.at,
-            };
-            p.grading = Some(skid_solver::wet::GradingParams {
-                centre: at,
-                width: g.width,
-                finest_ratio: g.finest_ratio,
-            });
-            Ok((p, Some(at)))
-        }
+        Some(g) => match g.at {
+            Some(at) => Ok((p, Some(at))),
+            None => {
+                let at = skid_solver::wet::inlet_zone(&p, steady)?.at;
+                p.grading = Some(zone_grading(&g, at));
+                Ok((p, Some(at)))
+            }
+        },
     }
 }
 

@@ -48,13 +48,6 @@ impl Grid {
     pub fn is_uniform(&self) -> bool {
         self.grading == Grading::Uniform
     }
-    /// The finest cell along x over the mean cell (1 on a uniform grid).
-    pub fn finest_ratio(&self) -> f64 {
-        match &self.grading {
-            Grading::Uniform => 1.0,
-            Grading::Clustered(c) => c.finest_ratio,
-        }
-    }
     /// An input error naming the grid's finest-cell ratio unless the grid is uniform, for
     /// the `solver` that has no graded form.
     pub fn require_uniform(&self, solver: &str) -> Result<(), SolverError> {

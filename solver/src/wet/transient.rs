@@ -155,8 +155,12 @@ impl Strip {
         if self.windows.is_none() {
             return rms(&self.heights);
         }
-        let seen: Vec<f64> = (0..=steps).flat_map(|n| self.at(t, steps, n)).collect();
-        rms(&seen)
+        // two passes over the steps rather than one vector of every node's sample at every
+        // step (nodes × steps values: 120 MB for 400 × 48 nodes over 800 steps)
+        let seen = || (0..=steps).flat_map(|n| self.at(t, steps, n));
+        let n = seen().count().max(1) as f64;
+        let mean = seen().sum::<f64>() / n;
+        (seen().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()
     }
 }
 
