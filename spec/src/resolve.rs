@@ -157,6 +157,12 @@ pub struct WetNumerics {
     pub snapshot_step: Option<usize>,
 }
 
+/// Levels of time-step halving a transient step may take (default 4, skid's choice since
+/// session 21, docs/models/wet.md "Halving before the other fallbacks": with halving tried
+/// second, a level costs only the failed conformed start it replaces; the field pavement at
+/// 80² cells needs 3, white noise of 3 mm rms at 40² needs 4).
+const DEFAULT_MAX_HALVINGS: u64 = 4;
+
 fn resolve_wet_numerics(
     w: Option<&RawWetNumerics>,
     level: Level,
@@ -349,7 +355,7 @@ fn resolve_wet_numerics(
         max_halvings: int_field(
             per_level(w.max_halvings, level),
             "numerics.wet.max_halvings",
-            1,
+            DEFAULT_MAX_HALVINGS,
         )?,
         substeps: int_field(per_level(w.substeps, level), "numerics.wet.substeps", 1)?,
         grading: match &w.grading {

@@ -447,7 +447,7 @@ fn per_level_counts_resolve_by_level() {
             w.substeps,
         )
     };
-    assert_eq!(counts(&ci.base.numerics.wet), (12, 24, 60, 1, 2));
+    assert_eq!(counts(&ci.base.numerics.wet), (12, 24, 60, 4, 2));
     assert_eq!(counts(&full.base.numerics.wet), (40, 90, 150, 3, 8));
     // a scene that does not give it steps once per cell (dissertation §3.4.2)
     assert_eq!(

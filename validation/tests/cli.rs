@@ -1535,9 +1535,9 @@ fn substeps_refine_the_time_step() {
 /// the residual history (one entry per Newton iteration plus the start, all finite, the
 /// last equal to the reported residual) beside the one-line message (issue #5: "a typed
 /// error with the residual history"). The 3 mm rms point of `wet-roughness` at `ci` fails
-/// its first transient steps with one level of time-step halving (the default; the scene's
-/// own 4 levels carry it since session 15, and its golden row is converged — so the pair
-/// also shows that `numerics.wet.max_halvings` reaches the solver); the scene's
+/// its first transient steps with one level of time-step halving (the scene's own 4 levels,
+/// the default since session 21, carry it since session 15, and its golden row is converged
+/// — so the pair also shows that `numerics.wet.max_halvings` reaches the solver); the scene's
 /// `numerics.wet.max_iterations` (25 here) is the failing solve's budget, and `skid run`
 /// warns on stderr.
 #[test]

@@ -344,15 +344,24 @@ struct Stepped {
     halvings: usize,
 }
 
-/// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`: first
-/// from the state with its bed moved with the pavement ([`FilmState::conformed`], session
-/// 17); then from the state lifted over `r_new` ([`FilmState::lifted_over`]); then from the
-/// state as it is; then the pavement homotopy at fixed ΔT ([`pavement_homotopy`], lifted starts —
-/// session 3 had tried it without the lifted starts and the gap safeguard, where it rarely
-/// helped); every Newton trial is projected onto gaps ≥ h_min ([`solve_unless_stalled`], which also
-/// gives up on a stalled solve); then a smoothing ladder μ = 1e-2 → 1e-4 → final from
-/// the state (away from the complementarity kinks); last, two half steps over the pavement
-/// halfway (this changes the time discretisation of that step; up to `max_halvings` levels).
+/// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`.
+///
+/// First the solve from the state with its bed moved with the pavement
+/// ([`FilmState::conformed`], session 17). Where it fails and a halving level is left, the
+/// step becomes two half steps of ΔT/2 over the pavement interpolated halfway ([`halved`]:
+/// the time discretisation of that step is finer; down to 2^−`max_halvings` of the step),
+/// each of which starts the same way. Only where the halves fail too, or no level is left,
+/// come the other fallbacks: the state lifted over `r_new` ([`FilmState::lifted_over`]),
+/// the state as it is, the pavement homotopy at fixed ΔT ([`pavement_homotopy`]), and a
+/// smoothing ladder μ = 1e-2 → 1e-4 → final from the state (away from the complementarity
+/// kinks). Every Newton trial is projected onto gaps ≥ h_min ([`solve_unless_stalled`],
+/// which also gives up on a stalled solve).
+///
+/// Halving comes second since session 21 (skid's choice; until then it came last). On the
+/// field pavement at 80² cells (cell-averaged, 30 mph, 100 steps) the other fallbacks spent
+/// ≈ 200 Newton iterations on a step before it was halved, and its halves mostly passed
+/// from their conformed starts: 7 617 instead of 30 512 iterations for the run, the drag
+/// within one standard error (docs/models/wet.md "Halving before the other fallbacks").
 #[allow(clippy::too_many_arguments)] // one recursive time step and its bookkeeping
 fn step(
     t: &TireFilm,
@@ -366,10 +375,6 @@ fn step(
     depth: usize,
 ) -> Result<Stepped, WetError> {
     let old_flux = state.flux(t, r_old);
-    // The previous state with its bed moved with the pavement is the first solve's start,
-    // the previous state with the bed lifted where the pavement now reaches above the film
-    // threshold the second's; every further fallback (and both half steps) starts from the
-    // previous state itself.
     let conformed = state.conformed(t, r_old, r_new);
     let sys = System {
         film: t,
@@ -404,6 +409,14 @@ fn step(
     // Newton iterations spent by the solves that failed (the step reports every iteration
     // it took, not only its accepted solve's)
     let mut spent = first.iterations();
+    if depth < settings.max_halvings {
+        if let Ok(halves) = halved(t, state, r_old, r_new, dt, settings, pattern, n, depth) {
+            return Ok(Stepped {
+                iterations: spent + halves.iterations,
+                ..halves
+            });
+        }
+    }
     let lifted = state.lifted_over(t, r_new);
     // the lifted start, then the previous state itself
     for start in [&lifted, state] {
@@ -420,30 +433,34 @@ fn step(
         Err(its) => spent += its,
     }
     let mut s = state.clone();
-    let mut ladder = true;
     for mu in [1e-2, 1e-4, FB_SMOOTHING] {
         let sm = System {
             smoothing: mu,
             ..sys
         };
-        match solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n) {
-            Ok((next, r)) => {
-                s = next;
-                spent += r.iterations;
-            }
-            Err(e) => {
-                spent += e.iterations();
-                ladder = false;
-                break;
-            }
-        }
+        let (next, r) = solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n)
+            .map_err(|_| first.clone())?;
+        s = next;
+        spent += r.iterations;
     }
-    if ladder {
-        return Ok(accepted(s, spent, true));
-    }
-    if depth >= settings.max_halvings {
-        return Err(first);
-    }
+    Ok(accepted(s, spent, true))
+}
+
+/// The step from `state` over `r_old` to `r_new` as two half steps of ΔT/2 over the
+/// pavement halfway, each node's height the mean of its two positions ([`step`] at
+/// `depth + 1` each; the "any Δt with interpolation").
+#[allow(clippy::too_many_arguments)] // the step's data, passed through
+fn halved(
+    t: &TireFilm,
+    state: &FilmState,
+    r_old: &[f64],
+    r_new: &[f64],
+    dt: f64,
+    settings: &TransientSettings,
+    pattern: &mut Option<Pattern>,
+    n: usize,
+    depth: usize,
+) -> Result<Stepped, WetError> {
     let mid: Vec<f64> = r_old
         .iter()
         .zip(r_new)
@@ -472,7 +489,7 @@ fn step(
         depth + 1,
     )?;
     Ok(Stepped {
-        iterations: spent + first_half.iterations + second_half.iterations,
+        iterations: first_half.iterations + second_half.iterations,
         fallback: true,
         mass_error: first_half.mass_error.max(second_half.mass_error),
         water: first_half.water.add(second_half.water),
