@@ -1080,9 +1080,10 @@ fn fig_3_12(level: Level) -> Result<Produced, RunError> {
 /// 30 mph; the §3.6 pavement and 1 mm of water of `wet-speed`) against the grid (a, the
 /// steps one domain crossing plus 8, or 1500 at the full level) and against the number of
 /// time steps at a fixed grid (b). The dissertation's ladders (grid 25–201; 250–3000 steps
-/// on 100 cells) are out of reach: the 100² × 1500 point at 30 mph stalled at step 137 after
-/// 35 CPU-min (session 20, docs/performance.md; about 6 h per point if every step converged)
-/// (docs/models/wet.md, "§3.6 scenes' full level"). The full level runs the grid ladder from
+/// on 100 cells) are out of reach of a reproduce run: the 100² × 1500 point at 30 mph
+/// converges since session 21 (halving first) but takes 46 min on one core
+/// (docs/performance.md), and 201² or 3000 steps several times that (docs/models/wet.md,
+/// "§3.6 scenes' full level"). The full level runs the grid ladder from
 /// the dissertation's 25 cells to 64 (session 14: with the linear-gap face 50² and 64²
 /// converge on this pavement, 96 s and ≈ 5 min per point; until session 13 64² did not) with
 /// three domain crossings of steps, and 80/120/240/480 steps on 40 cells; the ci level runs
