@@ -39,10 +39,12 @@ analyses: [wet]
 # halving instead of 1 (session 15, docs/models/wet.md "Time-step halving"): at ci the 3 mm
 # point then converges, at full the 2 mm point (33 min; its steps halve down to a quarter
 # step) and the 3 mm point (57 min; one step needs all 4 levels), which failed at transient
-# step 1 with one level; the scene at full should take about an hour on 2 cores (estimated
-# from the point times; the whole scene was not timed). The 0.1-1 mm
-# points never need a second level and are unchanged. At 2-3 mm on 40 cells the pressure drag
-# is not grid-converged (3 mm: total -4.0 N at full, +29.2 N at ci; docs/models/wet.md). At
+# step 1 with one level; the scene at full took about an hour on 2 cores (estimated
+# from the point times). Since session 21 4 levels are the default and halving is the first
+# fallback ("Halving before the other fallbacks"): the scene at full takes 9.6 min on 2 threads,
+# and the 0.5-3 mm points halve 29-120 of their 120 steps. At 2-3 mm on 40 cells the pressure drag
+# is not grid-converged (3 mm: total -12.9 N at full, -4.0 N before session 21's solver path,
+# +29.0 N at ci; docs/models/wet.md). At
 # full the 3 mm point's contact form drag is +14.9 N (the whole horizontal force +10.8 N) and
 # its power balance misses by 0.86 (wet.csv's energy_balance_error; session 16).
 numerics:
