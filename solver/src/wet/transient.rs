@@ -348,8 +348,8 @@ struct Stepped {
 ///
 /// First the solve from the state with its bed moved with the pavement
 /// ([`FilmState::conformed`], session 17). Where it fails and a halving level is left, the
-/// step becomes two half steps of ΔT/2 over the pavement interpolated halfway ([`halved`]:
-/// the time discretisation of that step is finer; down to 2^−`max_halvings` of the step),
+/// step becomes two half steps of ΔT/2 over the pavement interpolated halfway (the time
+/// discretisation of that step is finer; down to 2^−`max_halvings` of the step),
 /// each of which starts the same way. Only where the halves fail too, or no level is left,
 /// come the other fallbacks: the state lifted over `r_new` ([`FilmState::lifted_over`]),
 /// the state as it is, the pavement homotopy at fixed ΔT ([`pavement_homotopy`]), and a
@@ -359,7 +359,7 @@ struct Stepped {
 ///
 /// Halving comes second since session 21 (skid's choice; until then it came last). On the
 /// field pavement at 80² cells (cell-averaged, 30 mph, 100 steps) the other fallbacks spent
-/// ≈ 200 Newton iterations on a step before it was halved, and its halves mostly passed
+/// 244 Newton iterations on a step (mean) before it was halved, and its halves mostly passed
 /// from their conformed starts: 7 617 instead of 30 512 iterations for the run, the drag
 /// within one standard error (docs/models/wet.md "Halving before the other fallbacks").
 #[allow(clippy::too_many_arguments)] // one recursive time step and its bookkeeping
@@ -410,11 +410,27 @@ fn step(
     // it took, not only its accepted solve's)
     let mut spent = first.iterations();
     if depth < settings.max_halvings {
-        if let Ok(halves) = halved(t, state, r_old, r_new, dt, settings, pattern, n, depth) {
-            return Ok(Stepped {
-                iterations: spent + halves.iterations,
-                ..halves
-            });
+        // two half steps of ΔT/2 over the pavement halfway, each node's height the mean of
+        // its two positions (the "any Δt with interpolation"), each a step of its own
+        let mid: Vec<f64> = r_old
+            .iter()
+            .zip(r_new)
+            .map(|(a, b)| 0.5 * (a + b))
+            .collect();
+        let half = |from: &FilmState, a: &[f64], b: &[f64], pattern: &mut Option<Pattern>| {
+            step(t, from, a, b, 0.5 * dt, settings, pattern, n, depth + 1)
+        };
+        if let Ok(first_half) = half(state, r_old, &mid, pattern) {
+            if let Ok(second_half) = half(&first_half.state, &mid, r_new, pattern) {
+                return Ok(Stepped {
+                    iterations: spent + first_half.iterations + second_half.iterations,
+                    fallback: true,
+                    mass_error: first_half.mass_error.max(second_half.mass_error),
+                    water: first_half.water.add(second_half.water),
+                    halvings: first_half.halvings.max(second_half.halvings),
+                    state: second_half.state,
+                });
+            }
         }
     }
     let lifted = state.lifted_over(t, r_new);
@@ -444,58 +460,6 @@ fn step(
         spent += r.iterations;
     }
     Ok(accepted(s, spent, true))
-}
-
-/// The step from `state` over `r_old` to `r_new` as two half steps of ΔT/2 over the
-/// pavement halfway, each node's height the mean of its two positions ([`step`] at
-/// `depth + 1` each; the "any Δt with interpolation").
-#[allow(clippy::too_many_arguments)] // the step's data, passed through
-fn halved(
-    t: &TireFilm,
-    state: &FilmState,
-    r_old: &[f64],
-    r_new: &[f64],
-    dt: f64,
-    settings: &TransientSettings,
-    pattern: &mut Option<Pattern>,
-    n: usize,
-    depth: usize,
-) -> Result<Stepped, WetError> {
-    let mid: Vec<f64> = r_old
-        .iter()
-        .zip(r_new)
-        .map(|(a, b)| 0.5 * (a + b))
-        .collect();
-    let first_half = step(
-        t,
-        state,
-        r_old,
-        &mid,
-        0.5 * dt,
-        settings,
-        pattern,
-        n,
-        depth + 1,
-    )?;
-    let second_half = step(
-        t,
-        &first_half.state,
-        &mid,
-        r_new,
-        0.5 * dt,
-        settings,
-        pattern,
-        n,
-        depth + 1,
-    )?;
-    Ok(Stepped {
-        iterations: first_half.iterations + second_half.iterations,
-        fallback: true,
-        mass_error: first_half.mass_error.max(second_half.mass_error),
-        water: first_half.water.add(second_half.water),
-        halvings: first_half.halvings.max(second_half.halvings),
-        state: second_half.state,
-    })
 }
 
 /// Pavement increments of the fallback homotopy of `step` (skid's choice: on the field
