@@ -344,6 +344,14 @@ struct Stepped {
     halvings: usize,
 }
 
+/// A time step that no fallback carried: the first solve's error (from the conformed
+/// start) and every Newton iteration the step spent, those of failed half steps included.
+#[derive(Debug)]
+struct FailedStep {
+    error: WetError,
+    iterations: usize,
+}
+
 /// One backward-Euler step from `state` (over `r_old`) to the pavement `r_new`.
 ///
 /// First the solve from the state with its bed moved with the pavement
@@ -373,7 +381,7 @@ fn step(
     pattern: &mut Option<Pattern>,
     n: usize,
     depth: usize,
-) -> Result<Stepped, WetError> {
+) -> Result<Stepped, FailedStep> {
     let old_flux = state.flux(t, r_old);
     let conformed = state.conformed(t, r_old, r_new);
     let sys = System {
@@ -420,17 +428,21 @@ fn step(
         let half = |from: &FilmState, a: &[f64], b: &[f64], pattern: &mut Option<Pattern>| {
             step(t, from, a, b, 0.5 * dt, settings, pattern, n, depth + 1)
         };
-        if let Ok(first_half) = half(state, r_old, &mid, pattern) {
-            if let Ok(second_half) = half(&first_half.state, &mid, r_new, pattern) {
-                return Ok(Stepped {
-                    iterations: spent + first_half.iterations + second_half.iterations,
-                    fallback: true,
-                    mass_error: first_half.mass_error.max(second_half.mass_error),
-                    water: first_half.water.add(second_half.water),
-                    halvings: first_half.halvings.max(second_half.halvings),
-                    state: second_half.state,
-                });
-            }
+        match half(state, r_old, &mid, pattern) {
+            Ok(first_half) => match half(&first_half.state, &mid, r_new, pattern) {
+                Ok(second_half) => {
+                    return Ok(Stepped {
+                        iterations: spent + first_half.iterations + second_half.iterations,
+                        fallback: true,
+                        mass_error: first_half.mass_error.max(second_half.mass_error),
+                        water: first_half.water.add(second_half.water),
+                        halvings: first_half.halvings.max(second_half.halvings),
+                        state: second_half.state,
+                    })
+                }
+                Err(f) => spent += first_half.iterations + f.iterations,
+            },
+            Err(f) => spent += f.iterations,
         }
     }
     let lifted = state.lifted_over(t, r_new);
@@ -454,10 +466,18 @@ fn step(
             smoothing: mu,
             ..sys
         };
-        let (next, r) = solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n)
-            .map_err(|_| first.clone())?;
-        s = next;
-        spent += r.iterations;
+        match solve_unless_stalled(&sm, &s, &settings.newton, pattern, "transient", n) {
+            Ok((next, r)) => {
+                s = next;
+                spent += r.iterations;
+            }
+            Err(e) => {
+                return Err(FailedStep {
+                    error: first,
+                    iterations: spent + e.iterations(),
+                })
+            }
+        }
     }
     Ok(accepted(s, spent, true))
 }
@@ -636,7 +656,8 @@ pub fn transient(
                 &mut patterns.wet,
                 n,
                 0,
-            )?;
+            )
+            .map_err(|f| f.error)?;
             fallback |= stepped.fallback;
             halvings = halvings.max(stepped.halvings);
             spent += stepped.iterations;
