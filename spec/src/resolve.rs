@@ -301,11 +301,44 @@ fn resolve_wet_numerics(
         None => None,
     };
     let q = |r: &Option<RawQuantity>, n: &str| qty(r.as_ref(), &format!("numerics.wet.{n}"));
-    let steps = int_field(
-        per_level(w.steps, level),
-        "numerics.wet.steps",
-        if ci { 24 } else { 1500 },
-    )?;
+    let steps = match (per_level(w.crossings, level), per_level(w.steps, level)) {
+        (Some(c), _) if !tire => {
+            return Err(SpecError::invalid(
+                "numerics.wet.crossings",
+                c,
+                "absent for the validation pads (they are steady); a tire-film setting",
+            ))
+        }
+        (Some(c), Some(s)) => {
+            return Err(SpecError::invalid(
+                "numerics.wet.crossings",
+                c,
+                format!(
+                    "absent when numerics.wet.steps is given ({s} here): crossings sets the steps \
+                     to crossings × numerics.wet.grid"
+                ),
+            ))
+        }
+        // the run slides `c` domain lengths: the pavement moves one cell of the `grid` cells
+        // along x per whole step, and the forces are averaged from the first crossing on
+        (Some(c), None) => {
+            check_bounds(c as f64, "numerics.wet.crossings", &c.to_string())?;
+            let steps = c as usize * grid;
+            check_bounds(steps as f64, "numerics.wet.steps", &steps.to_string()).map_err(|_| {
+                SpecError::invalid(
+                    "numerics.wet.crossings",
+                    c,
+                    format!(
+                        "at most {} with numerics.wet.grid = {grid} (crossings × grid is the \
+                         number of time steps, at most 100000)",
+                        100_000 / grid.max(1)
+                    ),
+                )
+            })?;
+            steps
+        }
+        (None, s) => int_field(s, "numerics.wet.steps", if ci { 24 } else { 1500 })?,
+    };
     let snapshot_step = match per_level(w.snapshot_step, level) {
         Some(k) if k as usize > steps => {
             return Err(SpecError::invalid(

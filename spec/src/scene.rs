@@ -145,6 +145,7 @@ pub struct RawWetNumerics {
     pub grid_across: Option<PerLevel>,
     pub wedge: Option<String>,
     pub steps: Option<PerLevel>,
+    pub crossings: Option<PerLevel>,
     pub roughness: Option<bool>,
     pub pavement_sampling: Option<String>,
     pub face_conductance: Option<String>,

@@ -680,6 +680,59 @@ fn grid_across_is_a_tire_setting() {
     expect(pad, &["numerics.wet.grid_across", "10", "validation pads"]);
 }
 
+/// `numerics.wet.crossings` (session 22) sets the steps to crossings × grid at each level, so
+/// that a grid ladder keeps its averaging window on the same stretch of pavement; the
+/// resolved scene carries the steps and reads back the same; it is bounded (≥ 2: the
+/// average starts after the first crossing), refused beside `steps` (which of the two would
+/// hold?) and for a validation pad, and its product with the grid is held to the steps' own
+/// bound.
+#[test]
+fn crossings_set_the_steps_from_the_grid() {
+    use skid_spec::{load_str_with, Level};
+    let tire = |wet: &str| {
+        with(
+            "analyses: [texture, hydroplaning]",
+            &format!("analyses: [wet]\nnumerics: {{ wet: {{ {wet} }} }}"),
+        )
+    };
+    for (grid, level, want) in [
+        (48, Level::Full, 96),
+        (48, Level::Ci, 96),
+        (96, Level::Full, 192),
+    ] {
+        let s = load_str_with(
+            &tire(&format!("grid: {grid}, crossings: 2")),
+            None,
+            Some(level),
+        )
+        .unwrap();
+        assert_eq!(s.base.numerics.wet.steps, want, "grid {grid} at {level:?}");
+        let b = load_str_with(&skid_spec::emit::resolved_yaml(&s, "t"), None, Some(level)).unwrap();
+        assert_eq!(s, b);
+    }
+    let per_level = load_str_with(
+        &tire("grid: { ci: 16, full: 40 }, crossings: { ci: 2, full: 3 }"),
+        None,
+        Some(Level::Full),
+    )
+    .unwrap();
+    assert_eq!(per_level.base.numerics.wet.steps, 120);
+    expect(
+        &tire("grid: 40, crossings: 1"),
+        &["numerics.wet.crossings", "1", ">= 2"],
+    );
+    expect(
+        &tire("grid: 40, crossings: 3, steps: 120"),
+        &["numerics.wet.crossings", "3", "numerics.wet.steps", "120"],
+    );
+    expect(
+        &tire("grid: 400, crossings: 300"),
+        &["numerics.wet.crossings", "300", "at most 250", "100000"],
+    );
+    let pad = "schema: 1\nname: p\npavement: { kind: gaussian, rms: 0.1 mm, length: 0.2 m }\nwater: { depth: 1 mm }\nconditions: { speed: [30 mph] }\nanalyses: [wet]\nnumerics: { wet: { geometry: { kind: inclined_pad, length: 100 mm, inlet_gap: 0.22 mm, outlet_gap: 0.10 mm }, grid: 50, crossings: 2 } }\n";
+    expect(pad, &["numerics.wet.crossings", "2", "validation pads"]);
+}
+
 /// `numerics.wet.grading` (session 19): resolved in SI units and emitted so that the resolved
 /// scene reads back the same; each field required and bounded; the cluster point inside the
 /// film domain (the tire here: 4826 N, 24 psi, 80 mm wide → patch 365 mm, domain ±182 mm);
