@@ -710,6 +710,11 @@ fn cmd_converge(
             }
         }
     };
+    match crate::converge::window_warning(&yaml, base.as_deref(), param, &lv) {
+        Ok(Some(w)) if !cli.quiet => eprintln!("{w}"),
+        Ok(_) => {}
+        Err(e) => return fail(&e),
+    }
     let ladder = match crate::converge::ladder(&yaml, base.as_deref(), param, &lv, what) {
         Ok(l) => l,
         Err(e) => return fail(&e),

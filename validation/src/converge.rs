@@ -50,6 +50,43 @@ pub fn quantity(summary: &serde_json::Value, path: &str) -> Option<f64> {
     }
 }
 
+/// A warning for a transient tire film's grid ladder whose rungs keep one
+/// `numerics.wet.steps`: the pavement moves one cell per step, so the run's sliding distance
+/// (steps × length / grid) and its averaging window (from the first crossing on) differ from
+/// rung to rung, and the rungs average different stretches of pavement — differences that are
+/// the pavement's, not the discretisation's. `numerics.wet.crossings` scales the steps with the
+/// grid instead. `None` for every other ladder (the grid across, sub-steps, steady films, pads).
+pub fn window_warning(
+    yaml: &str,
+    base: Option<&std::path::Path>,
+    param: &str,
+    levels: &[f64],
+) -> Result<Option<String>, RunError> {
+    use skid_spec::resolve::{Analysis, WetGeometry};
+    if param != "numerics.wet.grid" {
+        return Ok(None);
+    }
+    let mut steps = Vec::new();
+    for &lv in levels {
+        let set = skid_spec::load_str(&skid_spec::resolve::yaml_with(yaml, param, lv)?, base)?;
+        let s = &set.base;
+        let w = &s.numerics.wet;
+        if !s.analyses.contains(&Analysis::Wet) || w.geometry != WetGeometry::Tire || w.steps == 0 {
+            return Ok(None);
+        }
+        steps.push(w.steps);
+    }
+    Ok(match steps.as_slice() {
+        [first, rest @ ..] if rest.iter().all(|s| s == first) => Some(format!(
+            "warning: every rung keeps numerics.wet.steps = {first} while the grid changes, so \
+             each rung slides a different distance and averages a different stretch of pavement \
+             (from its first crossing on); give numerics.wet.crossings in place of steps to \
+             hold the window fixed"
+        )),
+        _ => None,
+    })
+}
+
 /// Run the ladder: `yaml` with `param` set to each level.
 pub fn ladder(
     yaml: &str,
@@ -202,6 +239,39 @@ impl Ladder {
             ]);
         }
         t
+    }
+}
+
+#[cfg(test)]
+mod window_tests {
+    use super::window_warning;
+
+    /// The default scene's grid ladder with its fixed 120 steps is warned about; the same
+    /// ladder with `crossings`, its ladder over the cells across or the sub-steps, and the
+    /// validation pad's (steady) grid ladder are not.
+    #[test]
+    fn a_fixed_step_count_under_a_grid_ladder_is_warned_about() {
+        let field = skid_spec::scenes::canonical_yaml("lwst-wet-field").unwrap();
+        let levels = [16.0, 24.0, 32.0];
+        let w = window_warning(field, None, "numerics.wet.grid", &levels).unwrap();
+        assert!(w.is_some_and(|w| w.contains("steps = 120") && w.contains("crossings")));
+        let crossed = field.replace("steps: { ci: 24, full: 120 }", "crossings: 3");
+        assert_ne!(crossed, field);
+        assert_eq!(
+            window_warning(&crossed, None, "numerics.wet.grid", &levels).unwrap(),
+            None
+        );
+        for param in ["numerics.wet.grid_across", "numerics.wet.substeps"] {
+            assert_eq!(
+                window_warning(field, None, param, &[1.0, 2.0, 4.0]).unwrap(),
+                None
+            );
+        }
+        let pad = skid_spec::scenes::canonical_yaml("wet-inclined-pad").unwrap();
+        assert_eq!(
+            window_warning(pad, None, "numerics.wet.grid", &[50.0, 100.0, 200.0]).unwrap(),
+            None
+        );
     }
 }
 
