@@ -325,13 +325,18 @@ fn resolve_wet_numerics(
             check_bounds(c as f64, "numerics.wet.crossings", &c.to_string())?;
             let steps = c as usize * grid;
             check_bounds(steps as f64, "numerics.wet.steps", &steps.to_string()).map_err(|_| {
+                // the steps' own upper bound, from the schema
+                let most = match field("numerics.wet.steps").max {
+                    crate::schema::Bound::Le(v) => v as usize,
+                    _ => usize::MAX,
+                };
                 SpecError::invalid(
                     "numerics.wet.crossings",
                     c,
                     format!(
                         "at most {} with numerics.wet.grid = {grid} (crossings × grid is the \
-                         number of time steps, at most 100000)",
-                        100_000 / grid.max(1)
+                         number of time steps, at most {most})",
+                        most / grid.max(1)
                     ),
                 )
             })?;
