@@ -306,14 +306,54 @@ better (ratios 0.33 / 0.32 / 0.36 / 0.41), so the film's pressure is resolved. W
 moves is the solid contact and, with it, the viscous drag: the contact load's increments
 (16.5 / 13.7 / 10.3 / 7.2 N) fall by 0.83 / 0.76 / 0.69 per doubling, ≈ half order at the
 end, and the viscous drag's
-(0.11 / 0.17 / 0.21 / 0.17 N) only began to fall at 768. A likely reason, not verified: next to
-each contact spot the gap rises from h_min, and the shear ηV/h there is set over a rim of width
-≈ √(h_min R) (h_min = 10 µm, R the asperity radius, ≈ ℓ²/(σ√12) ≈ 230 mm for this Gaussian
-surface of σ = 0.5 mm and ℓ = 20 mm: ≈ 1.5 mm), which the cells away from the inlet zone
-(0.57 mm at 768) only begin to resolve; the uniform part of the grid is where it would need
-refining. So on a resolved pavement the rough transient converges, at ≈ half order up to
+(0.11 / 0.17 / 0.21 / 0.17 N) only began to fall at 768. The film threshold h_min matters (the two
+ladders below); one candidate: next to each contact spot the gap rises from h_min, and the shear ηV/h there
+is set over a rim of width ≈ √(h_min R) (R the asperity radius, ≈ ℓ²/(σ√12) ≈ 230 mm for this
+Gaussian surface of σ = 0.5 mm and ℓ = 20 mm: ≈ 1.5 mm at 10 µm), which the cells away from
+the inlet zone (0.57 mm at 768) only begin to resolve; the uniform part of the grid is where it
+would need refining. So on a resolved pavement the rough transient converges, at ≈ half order up to
 768 cells; on the dissertation's uniform grid of ≈ 100 cells the drag is ≈ 21 % below the
 768-cell one (4.61 N at 96 uniform cells, docs/models/wet.md "A graded grid along x").
+
+*The same ladder with the film threshold four times thicker and four times thinner*
+(`numerics.wet.min_film`: 40 µm and 2.5 µm instead of the default 10 µm, the rim width √(h_min R)
+twice and half as wide):
+
+`skid converge <that scene with min_film: 40 um> --param numerics.wet.grid --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1`
+
+```
+MD
+  sed 's/crossings: 2,/crossings: 2, min_film: 40 um,/' target/converge/wet-rough-graded.yaml \
+    > target/converge/wet-rough-graded-40um.yaml
+  "$skid" converge target/converge/wet-rough-graded-40um.yaml --param numerics.wet.grid \
+    --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge \
+    --quiet 2>&1 || true
+  cat <<'MD'
+```
+
+`skid converge <that scene with min_film: 2.5 um> --param numerics.wet.grid --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1`
+
+```
+MD
+  sed 's/crossings: 2,/crossings: 2, min_film: 2.5 um,/' target/converge/wet-rough-graded.yaml \
+    > target/converge/wet-rough-graded-2.5um.yaml
+  "$skid" converge target/converge/wet-rough-graded-2.5um.yaml --param numerics.wet.grid \
+    --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge \
+    --quiet 2>&1 || true
+  cat <<'MD'
+```
+
+At 40 µm the drag has settled by 96 cells: 5.111 / 5.123 / 5.110 N at 96 / 192 / 384, within
+0.25 % and changing sign (so the tool finds no order). At 2.5 µm the increments are those of
+10 µm (0.68 / 0.35 / 0.24 against 0.73 / 0.36 / 0.23 N; orders 0.95 → 0.56), the drag 0.8 N
+higher. So the film threshold h_min — how thin the film may get before the pavement carries
+the load, a model parameter (skid's default 10 µm, "the scale of the unresolved
+microtexture"; the dissertation's value is not printed) — sets both the grid-converged drag
+(≈ 5.11 N at 40 µm; above 5.86 N at 10 µm and 6.53 N at 2.5 µm, both still rising) and whether
+a ladder of ≤ 768 cells reaches its asymptotic range. The rim width √(h_min R) fits the 40 µm
+ladder's early convergence, but not the near-equal increments at 10 and 2.5 µm, so the
+mechanism is not settled; the measured fact is that below ≈ 10 µm the drag is not
+grid-converged at 768 cells.
 
 ## Wet model: the turbulent film on the field pavement (`lwst-wet-field-turbulent`), total drag and contact load at 40 mph against grid cells (nominal order 1)
 
