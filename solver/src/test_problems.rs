@@ -350,6 +350,35 @@ pub fn rough_time_steps(
     transient(&t, &strip, &rough_settings(cells, steps))
 }
 
+/// The rough transient where its grid ladder converges (session 22): [`tire_film`] at 30 mph
+/// over 1 mm of water with a 40 µm film threshold (4× the default), `cells` along x graded
+/// about the film's inlet zone (x = −91 mm — the 30 mph film's steepest pressure rise on 400
+/// uniform cells is at −90.6 mm —, 2 mm wide, finest cell 0.05 of the uniform one) and 16
+/// across, over [`correlated_pavement`] (0.5 mm rms, 20 mm correlation length), point-sampled,
+/// one step per cell, two domain crossings averaged over the second ([`rough_settings`]):
+/// docs/reports/convergence.md's graded rough ladder with `min_film: 40 um` (there 24 across,
+/// which moves the drag by < 0.05 %). Its drag is 5.110 / 5.122 N at 96 / 192 cells, where the
+/// same ladder at the default 10 µm is still 6 % from its 768-cell value: the registered check
+/// `wet.tire.rough_grid_converged`.
+pub fn rough_graded_thick_threshold(
+    cells: usize,
+) -> Result<crate::wet::transient::TransientRun, crate::wet::WetError> {
+    use crate::wet::transient::{transient, Strip};
+    let t = crate::wet::TireFilm::new(&crate::wet::TireFilmParams {
+        min_film: 40e-6,
+        cells_y: 16,
+        grading: Some(crate::wet::GradingParams {
+            centre: -91e-3,
+            width: 2e-3,
+            finest_ratio: 0.05,
+        }),
+        ..tire_film(cells, 30.0 * crate::units::MPH, 1e-3)
+    })?;
+    let steps = 2 * cells;
+    let strip = Strip::from_surface(&correlated_pavement(0.5e-3, 20e-3), &t, steps)?;
+    transient(&t, &strip, &rough_settings(cells, steps))
+}
+
 /// [`tire_film`] at another inflation pressure (Pa): the patch length W/(p·B) and the
 /// spring bed (eqs. 3.12/3.14) follow it.
 pub fn tire_film_inflated(

@@ -205,6 +205,7 @@ pub(super) fn checks() -> Vec<Check> {
         Check { id: "wet.tire.power_balance_refinement", source: "power balance of the film, V·(viscous + pressure + contact form drag) = ∫θηV²/h + h³|∇p|²/12η dA (Reynolds eq. 3.5 times p, integrated by parts, p = 0 on the boundary), on the steady smooth tire film at 65 mph (§3.4.1.1): the discrete mismatch must fall with the grid", tolerance: 0.5, justification: "mismatch(48 cells)/mismatch(24 cells): the first-order upwind wedge at least halves it per doubling in the asymptotic range (measured 0.118/0.325 = 0.36; 0.035 at 96 cells)", measure: tire_power_balance_refinement },
         Check { id: "wet.tire.rough_power_balance_refinement", source: "the film's power balance over a rough transient, V·mean(viscous + pressure + contact form drag) = mean Φ + (ΔE + F Δh0)/T (docs/models/wet.md \"Contact form drag and the power balance\"): 45 mph over a pavement of 1 mm rms with a 20 mm correlation length, 12/16/24 cells, steps = 2 × cells; the mismatch must fall at each refinement", tolerance: 0.95, justification: "each refinement (×4/3, ×3/2 in cells) must lower the mismatch by at least 5 %: first order would give 25 % and 33 %; measured 11 % and 27 %, pre-asymptotic (0.74/0.64/0.57/0.41/0.30 at 8/12/16/24/32 cells)", measure: tire_rough_power_balance_refinement },
         Check { id: "wet.tire.time_step_order", source: "backward-Euler squeeze term of eq. 3.10 (first order in Δt), refined at a fixed grid: the rough transient of test_problems::rough_time_steps (24², 30 mph, 0.5 mm rms with a 20 mm correlation length, 48 steps) with the pavement moving Δx/m per step (numerics.wet.substeps), time-averaged total drag at m = 8/16/32", tolerance: 0.2, justification: "|observed order − 1| (issue #8's flag); measured 0.94 (0.91/0.89/0.94 over m = 2…32; on 32 cells 0.66/0.83/0.94/1.08 over m = 1…32)", measure: tire_time_step_order },
+        Check { id: "wet.tire.rough_grid_converged", source: "§3.5 grid sensitivity, where the grid limit is reached: the rough transient of test_problems::rough_graded_thick_threshold (30 mph, 0.5 mm rms with a 20 mm correlation length, cells along x graded about the inlet zone, film threshold 40 µm, one step per cell over two domain crossings), time-averaged total drag at 96 and 192 cells along x: |D₁₉₂ − D₉₆| / D₁₉₂", tolerance: 1e-2, justification: "measured 2.5e-3 (5.110 → 5.122 N; 5.110 N at 384 cells, docs/reports/convergence.md); a ladder still approaching at first order from its 48→96 step (3.0 %) would move 1.5 % here, the default 10 µm threshold's ladder moves 6.5 %", measure: tire_rough_grid_converged },
         Check { id: "wet.tire.complementarity", source: "JFO P ≥ 0, θ ≤ 1, Pϑ = 0 and contact C ≥ 0, (H − H_min)C = 0; Fischer–Burmeister (Fischer 1992), exact (unsmoothed) since session 10", tolerance: 2e-8, justification: "the Newton tolerance 1e-8 on the complementarity rows bounds ab and the negative parts (the retired smoothing μ = 1e-6 left ab = μ² = 1e-12 on top)", measure: tire_complementarity },
         Check { id: "wet.tire.mass_conservation", source: "issue #5: inflow = outflow + storage to 0.1 % (eq. 3.10 in conservation form, JFO); transient tire over the §3.6 pavement", tolerance: 1e-3, justification: "the issue's 0.1 %; a converged step leaves ≤ tolerance × cells × threshold flux ≈ 1e-5 of the inflow (Newton's last quadratic step usually leaves round-off)", measure: tire_mass_conservation },
         Check { id: "wet.tire.water_account", source: "issue #5 (mass conservation, inflow = outflow + storage) over a whole transient run: the backward-Euler storage terms telescope across steps only if each step starts from the water its predecessor left (session 4's half-step bug broke this while every step balanced)", tolerance: 1e-6, justification: "each step leaves ≤ its Newton tolerance (1e-6 of the threshold flux per cell) unbalanced, and 20 steps of 14² cells accumulate ≤ 1e-6 of the supplied water; a broken chain is off by per cents", measure: tire_water_account },
@@ -610,6 +611,22 @@ fn tire_time_step_order() -> Result<f64, String> {
         )
     })?;
     Ok((p - 1.0).abs())
+}
+
+/// |D(192) − D(96)| / D(192) of the time-averaged total drag of
+/// `test_problems::rough_graded_thick_threshold` (the two runs in parallel).
+fn tire_rough_grid_converged() -> Result<f64, String> {
+    use rayon::prelude::*;
+    let drags: Result<Vec<f64>, String> = [96usize, 192]
+        .par_iter()
+        .map(|&n| {
+            skid_solver::test_problems::rough_graded_thick_threshold(n)
+                .map(|r| r.averaged.mean.total_drag())
+                .map_err(|e| format!("{n} cells: {e}"))
+        })
+        .collect();
+    let d = drags?;
+    Ok(rel(d[0], d[1]))
 }
 
 /// |lift + contact load − W| / W of the steady tire film.
