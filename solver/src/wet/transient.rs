@@ -1360,4 +1360,86 @@ mod tests {
             "{e}"
         );
     }
+
+    /// A halved step reports every Newton iteration it spent (session 21's `FailedStep`):
+    /// the failed whole-step solve's plus those of its two half steps. A 16-cell film at
+    /// 45 mph over 1 mm rms of correlated pavement with a 20-iteration budget fails its first
+    /// step whole and passes it in halves (found by trying budgets: 20 and 30 iterations halve
+    /// this step, 15 fail it altogether, 60 pass it whole); solving the same three systems one by one gives the count, and the
+    /// halves' film is the step's to the bit.
+    #[test]
+    fn a_halved_step_counts_its_failed_solve() {
+        let t = TireFilm::new(&crate::test_problems::tire_film(
+            16,
+            45.0 * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap();
+        let steps = 2;
+        let strip = Strip::from_surface(
+            &crate::test_problems::correlated_pavement(1e-3, 20e-3),
+            &t,
+            steps,
+        )
+        .unwrap();
+        let (r0, r1) = (strip.at(&t, steps, 0), strip.at(&t, steps, 1));
+        let mut settings = test_settings(steps, 1, None);
+        settings.newton = NewtonSettings {
+            tolerance: 1e-8,
+            max_iterations: 20,
+        };
+        let mut patterns = Patterns::default();
+        let (s0, _) = steady(&t, &r0, &settings.steady, &mut patterns).unwrap();
+        let dt = 0.5 * t.grid.dx();
+        let mut pattern = patterns.wet;
+        let whole = step(&t, &s0, &r0, &r1, dt, &settings, &mut pattern, 1, 0).unwrap();
+        assert_eq!(whole.halvings, 1, "the case must halve its step");
+        // the whole step's own solve, from its conformed start
+        let old_flux = s0.flux(&t, &r0);
+        let sys = System {
+            film: &t,
+            roughness: &r1,
+            lambda: t.lambda,
+            transient: Some(Transient {
+                old_flux: &old_flux,
+                dt,
+            }),
+            film_on: true,
+            smoothing: FB_SMOOTHING,
+        };
+        let failed = solve_unless_stalled(
+            &sys,
+            &s0.conformed(&t, &r0, &r1),
+            &settings.newton,
+            &mut pattern,
+            "transient",
+            1,
+        )
+        .unwrap_err()
+        .iterations();
+        assert!(failed > 0);
+        let mid: Vec<f64> = r0.iter().zip(&r1).map(|(a, b)| 0.5 * (a + b)).collect();
+        let first = step(&t, &s0, &r0, &mid, 0.5 * dt, &settings, &mut pattern, 1, 1).unwrap();
+        let second = step(
+            &t,
+            &first.state,
+            &mid,
+            &r1,
+            0.5 * dt,
+            &settings,
+            &mut pattern,
+            1,
+            1,
+        )
+        .unwrap();
+        assert_eq!(
+            whole.iterations,
+            failed + first.iterations + second.iterations,
+            "whole {} = failed {failed} + halves {} + {}",
+            whole.iterations,
+            first.iterations,
+            second.iterations
+        );
+        assert_eq!(whole.state, second.state);
+    }
 }
