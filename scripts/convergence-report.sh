@@ -319,30 +319,17 @@ would need refining. So on a resolved pavement the rough transient converges, at
 (`numerics.wet.min_film`: 40 µm and 2.5 µm instead of the default 10 µm, the rim width √(h_min R)
 twice and half as wide):
 
-`skid converge <that scene with min_film: 40 um> --param numerics.wet.grid --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1`
-
-```
 MD
-  sed 's/crossings: 2,/crossings: 2, min_film: 40 um,/' target/converge/wet-rough-graded.yaml \
-    > target/converge/wet-rough-graded-40um.yaml
-  "$skid" converge target/converge/wet-rough-graded-40um.yaml --param numerics.wet.grid \
-    --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge \
-    --quiet 2>&1 || true
+  for um in 40 2.5; do
+    printf '`skid converge <that scene with min_film: %s um> --param numerics.wet.grid --levels 48,96,192,384 --quantity '"'"'wet.total_drag_n[0]'"'"' --order 1`\n\n```\n' "$um"
+    sed "s/crossings: 2,/crossings: 2, min_film: $um um,/" target/converge/wet-rough-graded.yaml \
+      > "target/converge/wet-rough-graded-${um}um.yaml"
+    "$skid" converge "target/converge/wet-rough-graded-${um}um.yaml" --param numerics.wet.grid \
+      --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge \
+      --quiet 2>&1 || true
+    printf '```\n\n'
+  done
   cat <<'MD'
-```
-
-`skid converge <that scene with min_film: 2.5 um> --param numerics.wet.grid --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1`
-
-```
-MD
-  sed 's/crossings: 2,/crossings: 2, min_film: 2.5 um,/' target/converge/wet-rough-graded.yaml \
-    > target/converge/wet-rough-graded-2.5um.yaml
-  "$skid" converge target/converge/wet-rough-graded-2.5um.yaml --param numerics.wet.grid \
-    --levels 48,96,192,384 --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge \
-    --quiet 2>&1 || true
-  cat <<'MD'
-```
-
 At 40 µm the drag has settled by 96 cells: 5.111 / 5.123 / 5.110 N at 96 / 192 / 384, within
 0.25 % and changing sign (so the tool finds no order). At 2.5 µm the increments are those of
 10 µm (0.68 / 0.35 / 0.24 against 0.73 / 0.36 / 0.23 N; orders 0.95 → 0.56), the drag 0.8 N

@@ -1365,8 +1365,8 @@ mod tests {
     /// the failed whole-step solve's plus those of its two half steps. A 16-cell film at
     /// 45 mph over 1 mm rms of correlated pavement with a 20-iteration budget fails its first
     /// step whole and passes it in halves (found by trying budgets: 20 and 30 iterations halve
-    /// this step, 15 fail it altogether, 60 pass it whole); solving the same three systems one by one gives the count, and the
-    /// halves' film is the step's to the bit.
+    /// this step, 15 fail it altogether, 60 pass it whole); solving the same three systems one
+    /// by one gives the count, and the halves' film is the step's to the bit.
     #[test]
     fn a_halved_step_counts_its_failed_solve() {
         let t = TireFilm::new(&crate::test_problems::tire_film(
