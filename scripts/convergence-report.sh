@@ -161,17 +161,25 @@ at 24 / 48 / 96 cells (order 1.5, extrapolate ≈ 12.67 N): the film's grid-conv
 
 ## Wet model: rough transient on the field pavement (`lwst-wet-field`, the default scene), total drag at 30 mph against grid cells (nominal order 1)
 
-The 2-D random surface of MTD 1.12 mm, cell-averaged, 6.5 mm of water, 120 time steps (the
-scene's full level; averaged after one domain crossing). The rungs keep the 120 steps, so each
-averages a different stretch of pavement (6.5 domain lengths at 16 cells, 2 at 40; the same for
-the §3.6 pavement below); `numerics.wet.crossings` (session 22) would hold the window fixed, as
-the graded rough ladder further down does — these ladders were not rerun with it.
+The 2-D random surface of MTD 1.12 mm, cell-averaged, 6.5 mm of water. The ladders of this
+and the next two sections give `numerics.wet.crossings: 3` in place of the scenes' `steps`
+(session 22): every rung slides three domain lengths and averages the last two, the same
+stretch of pavement at every level; at 40 cells that is the scenes' full 120 steps. (Until
+session 22 the rungs kept 120 steps and so averaged different stretches — 6.5 domain lengths
+at 16 cells, 2 at 40; the drags moved by at most 0.06 N with the fixed window.)
 
-`skid converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
+`skid converge <lwst-wet-field with crossings: 3> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
 
 ```
 MD
-  "$skid" converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 \
+  mkdir -p target/converge
+  for scene in lwst-wet-field lwst-wet-field-turbulent; do
+    sed 's/^    steps: { ci: 24, full: 120 }$/    crossings: 3/' "spec/scenes/$scene.yaml" \
+      > "target/converge/$scene-crossings.yaml"
+  done
+  sed 's/steps: { full: 120 }/crossings: { full: 3 }/' spec/scenes/wet-speed.yaml \
+    > target/converge/wet-speed-crossings.yaml
+  "$skid" converge target/converge/lwst-wet-field-crossings.yaml --param numerics.wet.grid --levels 16,24,32,40 \
     --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge --quiet 2>&1
   cat <<'MD'
 ```
@@ -181,11 +189,11 @@ drag) − Φ − storage| / Φ, docs/models/wet.md "Contact form drag and the po
 identity of the continuum film that the discrete one meets as the grid resolves its pressure
 gradients:
 
-`skid converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.energy_balance_error[0]' --order 1`
+`skid converge <lwst-wet-field with crossings: 3> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.energy_balance_error[0]' --order 1`
 
 ```
 MD
-  "$skid" converge lwst-wet-field --param numerics.wet.grid --levels 16,24,32,40 \
+  "$skid" converge target/converge/lwst-wet-field-crossings.yaml --param numerics.wet.grid --levels 16,24,32,40 \
     --quantity 'wet.energy_balance_error[0]' --order 1 --out target/converge --quiet 2>&1 || true
   cat <<'MD'
 ```
@@ -201,17 +209,17 @@ reached.
 
 0.1 mm rms, point-sampled, 1 mm of water, 25 psi, 80 mm, 120 time steps (the scene's full level).
 
-`skid converge wet-speed --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
+`skid converge <wet-speed with crossings: {full: 3}> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
 
 ```
 MD
-  "$skid" converge wet-speed --param numerics.wet.grid --levels 16,24,32,40 \
+  "$skid" converge target/converge/wet-speed-crossings.yaml --param numerics.wet.grid --levels 16,24,32,40 \
     --quantity 'wet.total_drag_n[0]' --order 1 --out target/converge --quiet 2>&1
   cat <<'MD'
 ```
 
 **Neither ladder is in the asymptotic range** (session 13, linear-gap face): the drag falls
-from 16 to 24 cells and rises from 24 to 40, by 9.5 % on the field pavement and 3.9 % on the
+from 16 to 24 cells and rises from 24 to 40, by 10.2 % on the field pavement and 3.3 % on the
 §3.6 pavement, so no order and no error estimate is claimed for these scenes' drag. On the
 field pavement the cell average keeps more of the texture as the cells shrink (resolved rms
 0.037 mm at 16 cells, 0.086 mm at 40; docs/models/wet.md), and the lifted film's drag rises
@@ -346,27 +354,27 @@ grid-converged at 768 cells.
 
 The default scene with `water.turbulence: {}` (docs/models/wet.md, "Turbulent film").
 
-`skid converge lwst-wet-field-turbulent --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[1]' --order 1`
+`skid converge <lwst-wet-field-turbulent with crossings: 3> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[1]' --order 1`
 
 ```
 MD
-  "$skid" converge lwst-wet-field-turbulent --param numerics.wet.grid --levels 16,24,32,40 \
+  "$skid" converge target/converge/lwst-wet-field-turbulent-crossings.yaml --param numerics.wet.grid --levels 16,24,32,40 \
     --quantity 'wet.total_drag_n[1]' --order 1 --out target/converge --quiet 2>&1 || true
   cat <<'MD'
 ```
 
-`skid converge lwst-wet-field-turbulent --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.contact_load_n[1]' --order 1`
+`skid converge <lwst-wet-field-turbulent with crossings: 3> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.contact_load_n[1]' --order 1`
 
 ```
 MD
-  "$skid" converge lwst-wet-field-turbulent --param numerics.wet.grid --levels 16,24,32,40 \
+  "$skid" converge target/converge/lwst-wet-field-turbulent-crossings.yaml --param numerics.wet.grid --levels 16,24,32,40 \
     --quantity 'wet.contact_load_n[1]' --order 1 --out target/converge --quiet 2>&1 || true
   cat <<'MD'
 ```
 
 **Settling, not asymptotic.** With the linear-gap face (session 13) the 40 mph turbulent
-film is lifted at every level (contact 301 / 221 / 197 / 202 N of the 4826 N load at
-16 / 24 / 32 / 40 cells) and its drag settles, 16.89 / 14.87 / 14.16 / 14.21 N: 0.4 % from 32
+film is lifted at every level (contact 301 / 221 / 202 / 202 N of the 4826 N load at
+16 / 24 / 32 / 40 cells) and its drag settles, 16.89 / 14.83 / 14.19 / 14.21 N: 0.1 % from 32
 to 40 cells, but the differences change sign, so no order and no error estimate is claimed.
 With the arithmetic face (until session 12) the film carried 19–28 N from 16 to 32 cells and
 1073 N at 40: the grid decided whether it lifted the tire at all.
