@@ -207,7 +207,7 @@ reached.
 
 ## Wet model: rough transient on the §3.6 pavement (`wet-speed`), total drag at 30 mph against grid cells (nominal order 1)
 
-0.1 mm rms, point-sampled, 1 mm of water, 25 psi, 80 mm, 120 time steps (the scene's full level).
+0.1 mm rms, point-sampled, 1 mm of water, 25 psi, 80 mm; three domain crossings (`crossings: 3`, the scene's full 120 steps at 40 cells).
 
 `skid converge <wet-speed with crossings: {full: 3}> --param numerics.wet.grid --levels 16,24,32,40 --quantity 'wet.total_drag_n[0]' --order 1`
 
