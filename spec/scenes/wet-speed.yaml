@@ -25,9 +25,9 @@ analyses: [wet]
 # Numerics (skid's choice, docs/models/wet.md "§3.6 scenes' full level"): the full level runs
 # 40 × 40 cells and 120 steps, not the dissertation's 100 × 100 and 1500 — on this pavement
 # 64² × 192 takes 5–8 min per point (it converges since the linear-gap face of session 13:
-# wet-speed 9.80 N at 30 mph, 13.24 N at 60 mph; it did not before) and 100² × 1500 would take
-# about half an hour per point (≈ 1 s per step, estimated from the 101² steady solve's 60 ms per Newton
-# iteration, with the arithmetic face of until session 12); the drag is not in its
+# wet-speed 9.80 N at 30 mph, 13.24 N at 60 mph; it did not before) and 100² × 1500 takes
+# 46 min per point (measured at 30 mph in session 21: 11.467 N, ≈ 52 Newton iterations per
+# step; docs/models/wet.md "Halving before the other fallbacks"); the drag is not in its
 # asymptotic range (wet-speed, 16/24/32/40 cells at 30 mph: 9.90/8.84/8.96/9.18 N with the
 # linear-gap face of session 13, 4 % from 24 to 40 cells; 25/32/40/50/64 cells with three domain
 # crossings of steps: 8.83/9.00/9.18/9.47/9.80 N, Fig. 3.13a at full; docs/reports/convergence.md). ci keeps 16 × 16 and
