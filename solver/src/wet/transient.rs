@@ -955,15 +955,21 @@ mod tests {
         }
     }
 
+    /// The §3.6 tire film ([`crate::test_problems::tire_film`]) on `cells × cells` cells at
+    /// `mph` over 1 mm of water.
+    fn film(cells: usize, mph: f64) -> TireFilm {
+        TireFilm::new(&crate::test_problems::tire_film(
+            cells,
+            mph * crate::units::MPH,
+            1e-3,
+        ))
+        .unwrap()
+    }
+
     /// A 30 mph tire film with 1 mm of water on `cells` cells over the §3.6 pavement strip
     /// for `steps` steps.
     fn film_over_parametric_pavement(cells: usize, steps: usize) -> (TireFilm, Strip) {
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            cells,
-            30.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = film(cells, 30.0);
         let strip =
             Strip::from_surface(&crate::test_problems::parametric_pavement(), &t, steps).unwrap();
         (t, strip)
@@ -1225,12 +1231,7 @@ mod tests {
     #[test]
     fn cell_average_sampling_removes_sub_cell_roughness() {
         use crate::surface::{Profile, Surface};
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            16,
-            30.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = film(16, 30.0);
         let steps = 4;
         let hx = t.grid.dx() * t.scales.a;
         let m = 8;
@@ -1287,12 +1288,7 @@ mod tests {
     #[test]
     fn substeps_see_the_pavement_at_their_own_position() {
         use crate::surface::{Profile, Surface};
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            16,
-            30.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = film(16, 30.0);
         let (steps, m) = (5, 4);
         let hx = t.grid.dx() * t.scales.a;
         let d = hx / 8.0;
@@ -1369,12 +1365,7 @@ mod tests {
     /// by one gives the count, and the halves' film is the step's to the bit.
     #[test]
     fn a_halved_step_counts_its_failed_solve() {
-        let t = TireFilm::new(&crate::test_problems::tire_film(
-            16,
-            45.0 * crate::units::MPH,
-            1e-3,
-        ))
-        .unwrap();
+        let t = film(16, 45.0);
         let steps = 2;
         let strip = Strip::from_surface(
             &crate::test_problems::correlated_pavement(1e-3, 20e-3),
