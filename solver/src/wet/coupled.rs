@@ -106,6 +106,22 @@ impl<'a> System<'a> {
             smoothing: FB_SMOOTHING,
         }
     }
+
+    /// One backward-Euler time step of ΔT = `dt` from the water content `old_flux` (θH of
+    /// the previous step) over `roughness`, at the target λ with the final smoothing: the
+    /// system of a transient step ([`crate::wet::transient`]) and of a pseudo-time step of
+    /// the steady march.
+    pub fn time_step(
+        film: &'a TireFilm,
+        roughness: &'a [f64],
+        old_flux: &'a [f64],
+        dt: f64,
+    ) -> System<'a> {
+        System {
+            transient: Some(Transient { old_flux, dt }),
+            ..System::steady(film, roughness)
+        }
+    }
 }
 
 /// Smoothing μ of the Fischer–Burmeister function every production solve ends with: none.

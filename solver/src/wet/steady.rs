@@ -8,7 +8,7 @@
 
 use super::coupled::{
     pavement_between, residual_norm, solve, solve_unless_stalled, FilmState, NewtonSettings,
-    Pattern, SolveReport, System, Transient, FB_SMOOTHING,
+    Pattern, SolveReport, System, FB_SMOOTHING,
 };
 use super::error::WetError;
 use super::tire::TireFilm;
@@ -432,13 +432,7 @@ pub fn pseudo_transient(
             }
         }
         let old_flux = state.flux(t, roughness);
-        let sys = System {
-            transient: Some(Transient {
-                old_flux: &old_flux,
-                dt,
-            }),
-            ..steady_sys
-        };
+        let sys = System::time_step(t, roughness, &old_flux, dt);
         match solve(
             &sys,
             &state,

@@ -9,7 +9,7 @@
 
 use super::coupled::{
     mass_balance, pavement_between, solve_unless_stalled, stored_water, FilmState, NewtonSettings,
-    Pattern, System, Transient, FB_SMOOTHING,
+    Pattern, System, FB_SMOOTHING,
 };
 use super::error::WetError;
 use super::forces::{film_energy, tire_forces, FilmEnergy, TireForces};
@@ -384,17 +384,7 @@ fn step(
 ) -> Result<Stepped, FailedStep> {
     let old_flux = state.flux(t, r_old);
     let conformed = state.conformed(t, r_old, r_new);
-    let sys = System {
-        film: t,
-        roughness: r_new,
-        lambda: t.lambda,
-        transient: Some(Transient {
-            old_flux: &old_flux,
-            dt,
-        }),
-        film_on: true,
-        smoothing: FB_SMOOTHING,
-    };
+    let sys = System::time_step(t, r_new, &old_flux, dt);
     let accepted = |s: FilmState, iterations: usize, fallback: bool| {
         let b = mass_balance(&sys, &s);
         Stepped {
@@ -1387,17 +1377,7 @@ mod tests {
         assert_eq!(whole.halvings, 1, "the case must halve its step");
         // the whole step's own solve, from its conformed start
         let old_flux = s0.flux(&t, &r0);
-        let sys = System {
-            film: &t,
-            roughness: &r1,
-            lambda: t.lambda,
-            transient: Some(Transient {
-                old_flux: &old_flux,
-                dt,
-            }),
-            film_on: true,
-            smoothing: FB_SMOOTHING,
-        };
+        let sys = System::time_step(&t, &r1, &old_flux, dt);
         let failed = solve_unless_stalled(
             &sys,
             &s0.conformed(&t, &r0, &r1),
