@@ -589,20 +589,34 @@ fn tire_rough_power_balance_refinement() -> Result<f64, String> {
 }
 
 /// |p − 1| for the observed order p of the time-averaged total drag of
+/// The time-averaged total drag (N) of a rough transient at each level, the runs in
+/// parallel; an error names the level (`unit` says what it counts) of a failed run.
+fn rough_drags(
+    levels: &[usize],
+    unit: &str,
+    run: impl Fn(usize) -> Result<skid_solver::wet::transient::TransientRun, skid_solver::wet::WetError>
+        + Sync,
+) -> Result<Vec<f64>, String> {
+    use rayon::prelude::*;
+    levels
+        .par_iter()
+        .map(|&l| {
+            run(l)
+                .map(|r| r.averaged.mean.total_drag())
+                .map_err(|e| format!("{l} {unit}: {e}"))
+        })
+        .collect()
+}
+
 /// [`skid_solver::test_problems::rough_time_steps`] over m = 8, 16, 32 sub-steps per cell
 /// (Celik et al. 2008's three-level order, `skid converge`'s; the three runs in parallel);
 /// an error if the ladder oscillates or a run fails.
 fn tire_time_step_order() -> Result<f64, String> {
-    use rayon::prelude::*;
-    let drags: Result<Vec<f64>, String> = [8usize, 16, 32]
-        .par_iter()
-        .map(|&m| {
-            skid_solver::test_problems::rough_time_steps(m)
-                .map(|r| r.averaged.mean.total_drag())
-                .map_err(|e| format!("{m} sub-steps per cell: {e}"))
-        })
-        .collect();
-    let d = drags?;
+    let d = rough_drags(
+        &[8, 16, 32],
+        "sub-steps per cell",
+        skid_solver::test_problems::rough_time_steps,
+    )?;
     let (a, b, c) = (d[0], d[1], d[2]);
     let p = crate::converge::observed_order(a, b, c, [8.0, 16.0, 32.0]).ok_or_else(|| {
         format!(
@@ -616,16 +630,11 @@ fn tire_time_step_order() -> Result<f64, String> {
 /// |D(192) − D(96)| / D(192) of the time-averaged total drag of
 /// `test_problems::rough_graded_thick_threshold` (the two runs in parallel).
 fn tire_rough_grid_converged() -> Result<f64, String> {
-    use rayon::prelude::*;
-    let drags: Result<Vec<f64>, String> = [96usize, 192]
-        .par_iter()
-        .map(|&n| {
-            skid_solver::test_problems::rough_graded_thick_threshold(n)
-                .map(|r| r.averaged.mean.total_drag())
-                .map_err(|e| format!("{n} cells: {e}"))
-        })
-        .collect();
-    let d = drags?;
+    let d = rough_drags(
+        &[96, 192],
+        "cells",
+        skid_solver::test_problems::rough_graded_thick_threshold,
+    )?;
     Ok(rel(d[0], d[1]))
 }
 
