@@ -62,7 +62,7 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_steady_100x100",
-        "coupled tire film, steady smooth, 30 mph, 101² nodes, linear-gap faces (sequenced 26² → 51² → 101²: 51² by the march after its direct solve fails, 101² by the direct solve, session 14)",
+        "coupled tire film, steady smooth, 30 mph, 101² nodes, linear-gap faces (sequenced 26² → 51² → 101²: 51² by the march after its direct solve fails, 101² by the direct solve, session 14; its 27 iterations within the budget of 30 since session 25)",
         "< 50 ms (#5)",
     ),
     (
@@ -77,13 +77,13 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_newton_iteration_40x40",
-        "one Newton iteration of a rough time step, 41² nodes (test_problems::rough_step: 30 mph, 0.5 mm rms correlated pavement, the third step from its conformed start; assembly, condensed LU, line search, re-assembly; session 23)",
+        "one Newton iteration of a rough time step, 41² nodes (test_problems::rough_step: 30 mph, 0.5 mm rms correlated pavement, the third step from its conformed start; assembly, condensed LU — the checked multifrontal LU since session 25 —, line search, re-assembly; session 23)",
         "unit cost of the transient (#5: ≈ 12 per step at 40²)",
     ),
     (
         "wet_tire_newton_iteration_100x100",
         "one Newton iteration of a rough time step, 101² nodes (the problem of the 41² row, test_problems::rough_step; session 23)",
-        "unit cost of the 101² × 1500 target (#5: ≈ 52 per step; one per step would already be ≈ 68 s)",
+        "unit cost of the 101² × 1500 target (#5: ≈ 52 per step; one per step would already be ≈ 30 s)",
     ),
     (
         "wet_pad_steady_100x100",

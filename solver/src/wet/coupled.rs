@@ -31,14 +31,12 @@
 //! water supply flux or the film threshold flux), bed by 1/A_k, load by its target.
 //! Convergence: the max-norm of the scaled residual below the tolerance.
 
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuSymbolicParams, NumericLu, SymbolicLu};
-use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Mat, Par};
+use faer::sparse::{Pair, SymbolicSparseColMat};
+use faer::Mat;
 
 use super::error::WetError;
 use super::tire::{FluxScheme, TireFilm};
+use crate::sparse::checked_lu::CheckedLu;
 
 /// The unknowns of the coupled problem (dimensionless, row-major nodes).
 #[derive(Debug, Clone, PartialEq)]
@@ -279,17 +277,15 @@ impl FilmState {
 }
 
 /// The Jacobian's sparsity and the LU's storage, built once per grid and reused by every
-/// iteration: the CSC structure, the CSC slot of each assembled entry, the symbolic LU,
-/// the numeric LU's storage, the CSC values and the factorisation's scratch memory (a
-/// profile of the 81² steady solve had a quarter of its time in allocating and first
-/// touching a new LU every iteration).
+/// iteration: the CSC slot of each assembled entry, the CSC values, and the checked LU
+/// (its symbolic analysis and factor storage; a profile of the 81² steady solve had a
+/// quarter of its time in allocating and first touching a new LU every iteration).
 pub struct Pattern {
-    symbolic: SymbolicSparseColMat<usize>,
     slots: Vec<u32>,
-    lu: SymbolicLu<usize>,
-    numeric: NumericLu<usize, f64>,
+    /// The checked sparse LU of the condensed system (restricted pivoting on the symmetric
+    /// pattern, partial pivoting when its backward error is not at round-off; session 25).
+    solver: CheckedLu,
     values: Vec<f64>,
-    scratch: MemBuffer,
     entries: usize,
     /// Assembly-order indices of the entries in the kept (mass and bed) rows: the entries
     /// of the condensed system ([`newton_step`]), in the order of `slots`.
@@ -718,26 +714,10 @@ impl Pattern {
         let (symbolic, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
             .map_err(|e| sing(format!("{e:?}")))?;
         let slots = crate::sparse::csc_slots(&symbolic, &pairs).map_err(sing)?;
-        let lu = factorize_symbolic_lu(
-            symbolic.as_ref(),
-            LuSymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-                ..Default::default()
-            },
-        )
-        .map_err(|e| sing(format!("{e:?}")))?;
-        let par = Par::Seq;
-        let scratch = MemBuffer::new(
-            lu.factorize_numeric_lu_scratch::<f64>(par, Default::default())
-                .or(lu.solve_in_place_scratch::<f64>(2, par)),
-        );
         Ok(Pattern {
             values: vec![0.0; symbolic.row_idx().len()],
-            symbolic,
+            solver: CheckedLu::new(symbolic).map_err(sing)?,
             slots,
-            lu,
-            numeric: NumericLu::new(),
-            scratch,
             entries: lin.values.len(),
             kept,
         })
@@ -848,20 +828,8 @@ fn newton_step(lin: &Linearised, pat: &mut Pattern) -> Result<(Vec<f64>, f64), W
             e0 += l * d[c];
         }
     }
-    let a = SparseColMatRef::new(pat.symbolic.as_ref(), &pat.values);
-    let par = Par::Seq;
-    let lu = pat
-        .lu
-        .factorize_numeric_lu(
-            &mut pat.numeric,
-            a,
-            par,
-            MemStack::new(&mut pat.scratch),
-            Default::default(),
-        )
-        .map_err(|e| sing(format!("{e:?}")))?;
     let mut sol = Mat::from_fn(n, 2, |i, c| if c == 0 { rhs[i] } else { col[i] });
-    lu.solve_in_place_with_conj(Conj::No, sol.as_mut(), par, MemStack::new(&mut pat.scratch));
+    pat.solver.solve(&pat.values, sol.as_mut()).map_err(sing)?;
     let cy: f64 = (0..n).map(|i| L[i] * sol[(i, 0)]).sum();
     let cz: f64 = (0..n).map(|i| L[i] * sol[(i, 1)]).sum::<f64>() - e0;
     if !(cz.abs() > 0.0 && cz.is_finite()) {

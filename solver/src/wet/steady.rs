@@ -119,8 +119,12 @@ pub const SEQUENCING_CELLS: usize = 48;
 /// march takes over, and every iteration spent first is lost. Measured (smooth, 1 mm,
 /// budget 15 / 25 / 60): 48² at 30 mph 0.79 / 0.93 / 1.77 s, at 65 mph 1.03 / 1.11 / 2.07 s;
 /// 100² at 30 mph 6.9 / 1.9 / 3.3 s (15 is too few for the direct solve that converges),
-/// at 65 mph 6.8 / 7.3 / 13.5 s.
-pub const SEQUENCED_ITERATIONS: usize = 25;
+/// at 65 mph 6.8 / 7.3 / 13.5 s. Session 25 (the checked multifrontal LU, iterations ≈ 2.3×
+/// cheaper; its round-off takes the 101² direct solve at 30 mph 27 iterations instead of 16):
+/// budget 25 / 30 / 40 / 60 — 48² at 30 mph 0.41 / 0.42 / 0.45 / 0.57 s, at 65 mph 0.42 /
+/// 0.42 / 0.47 / 0.58 s; 100² at 30 mph 2.56 / 0.99 / 1.06 / 1.21 s, at 65 mph 2.33 / 2.44 /
+/// 2.83 / 3.28 s. Hence 30 (default: 30 iterations).
+pub const SEQUENCED_ITERATIONS: usize = 30;
 
 /// The steady smooth film: by grid sequencing on fine grids ([`SEQUENCING_CELLS`]). If the
 /// Newton solve from the interpolated coarse film does not converge within

@@ -3,6 +3,11 @@
 //! each iteration scatters its values into one reused array (faer's `Argsort` route builds a
 //! new matrix, and clones the symbolic structure, every time).
 
+pub mod checked_lu;
+pub mod symmetric_lu;
+#[cfg(test)]
+pub(crate) mod test_matrices;
+
 use faer::sparse::{Pair, SymbolicSparseColMat};
 
 /// The CSC slot of every (row, col) pair (duplicates share a slot; their values are summed
