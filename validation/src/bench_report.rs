@@ -57,7 +57,7 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
     ),
     (
         "wet_tire_steady_48x48",
-        "coupled tire film, steady smooth, 30 mph, 49² nodes, linear-gap faces (sequenced from 25²: the direct solve from the interpolated film fails within its 25 iterations and the pseudo-transient march from it finishes, session 14)",
+        "coupled tire film, steady smooth, 30 mph, 49² nodes, linear-gap faces (sequenced from 25²: the direct solve from the interpolated film fails within its budget — 25 iterations, 30 since session 25 — and the pseudo-transient march from it finishes, session 14)",
         "part of the 50 ms on 101² (#5)",
     ),
     (

@@ -56,9 +56,14 @@ struct Supernode {
     /// Entries of A assembled into this front: (position in the f × f front, CSC slot).
     assembly: std::ops::Range<usize>,
     /// Children whose Schur complements this front adds, each with the front positions of
-    /// the child's pattern rows.
-    children: Vec<(usize, Vec<u32>)>,
+    /// the child's pattern rows and those positions as runs of consecutive rows
+    /// (child row, front row, length), so that the extend-add adds slices.
+    children: Vec<Child>,
 }
+
+/// A child front: its supernode, the front positions of its pattern rows, and those as runs
+/// (child row, front row, length).
+type Child = (usize, Vec<u32>, Vec<(u32, u32, u32)>);
 
 /// Numeric breakdown of [`SymmetricPatternLu::factorize`]: a supernode's fully summed block
 /// had a zero (or non-finite) pivot, which restricted pivoting cannot move elsewhere.
@@ -85,6 +90,8 @@ pub struct SymmetricPatternLu {
     /// is its row `perm[begin + i]`).
     perm: Vec<usize>,
     scratch: MemBuffer,
+    /// Front buffers reused across factorisations.
+    pool: Vec<Vec<f64>>,
     factorized: bool,
 }
 
@@ -207,7 +214,14 @@ impl SymmetricPatternLu {
             if p <= c {
                 return Err(format!("supernode {c}'s parent {p} precedes it"));
             }
-            nodes[p].children.push((c, rel));
+            let mut runs: Vec<(u32, u32, u32)> = Vec::new();
+            for (a, &ca) in rel.iter().enumerate() {
+                match runs.last_mut() {
+                    Some(run) if run.1 + run.2 == ca => run.2 += 1,
+                    _ => runs.push((a as u32, ca, 1)),
+                }
+            }
+            nodes[p].children.push((c, rel, runs));
         }
         let kmax = nodes.iter().map(|s| s.end - s.begin).max().unwrap_or(0);
         let scratch = MemBuffer::new(lu_in_place_scratch::<usize, f64>(
@@ -227,6 +241,7 @@ impl SymmetricPatternLu {
             l21: vec![0.0; at12],
             perm: vec![0; n],
             scratch,
+            pool: Vec::new(),
             factorized: false,
         })
     }
@@ -247,8 +262,10 @@ impl SymmetricPatternLu {
     pub fn factorize(&mut self, values: &[f64]) -> Result<(), PivotBreakdown> {
         self.factorized = false;
         let ns = self.nodes.len();
+        // each front with a Schur complement stays whole until its parent adds it; spent
+        // fronts go back to the pool (kept across factorisations)
         let mut updates: Vec<Option<Vec<f64>>> = vec![None; ns];
-        let mut front = Vec::new();
+        let mut pool = std::mem::take(&mut self.pool);
         let mut rows = Vec::new();
         let mut perm_fwd = Vec::new();
         let mut perm_inv = Vec::new();
@@ -257,22 +274,30 @@ impl SymmetricPatternLu {
             let k = node.end - node.begin;
             let r = node.pattern.len();
             let f = k + r;
+            let mut front = pool.pop().unwrap_or_default();
             front.clear();
             front.resize(f * f, 0.0);
             for &(pos, slot) in &self.assembly[node.assembly.clone()] {
                 front[pos as usize] += values[slot as usize];
             }
-            for (c, rel) in &node.children {
+            for (c, rel, runs) in &node.children {
                 let u = updates[*c]
                     .take()
                     .expect("a child's update is made before its parent");
-                let rc = rel.len();
+                // the child's Schur complement: its front's trailing block
+                let kc = self.nodes[*c].end - self.nodes[*c].begin;
+                let fc = kc + rel.len();
                 for (b, &cb) in rel.iter().enumerate() {
                     let col = &mut front[cb as usize * f..];
-                    for (a, &ca) in rel.iter().enumerate() {
-                        col[ca as usize] += u[a + b * rc];
+                    let ucol = &u[(kc + b) * fc + kc..(kc + b + 1) * fc];
+                    for &(a, ca, len) in runs {
+                        let (a, ca, len) = (a as usize, ca as usize, len as usize);
+                        for (d, v) in col[ca..ca + len].iter_mut().zip(&ucol[a..a + len]) {
+                            *d += v;
+                        }
                     }
                 }
+                pool.push(u);
             }
             let mut F = MatMut::from_column_major_slice_mut(&mut front, f, f);
             let (mut f11, mut f12, mut f21, f22) = F.as_mut().split_at_mut(k, k);
@@ -330,14 +355,12 @@ impl SymmetricPatternLu {
                 for j in 0..k {
                     l21[j * r..(j + 1) * r].copy_from_slice(&front[j * f + k..(j + 1) * f]);
                 }
-                let mut s22 = vec![0.0; r * r];
-                for j in 0..r {
-                    s22[j * r..(j + 1) * r]
-                        .copy_from_slice(&front[(k + j) * f + k..(k + j + 1) * f]);
-                }
-                updates[s] = Some(s22);
+                updates[s] = Some(front);
+            } else {
+                pool.push(front);
             }
         }
+        self.pool = pool;
         self.factorized = true;
         Ok(())
     }
