@@ -87,9 +87,58 @@ fn bench_newton_iteration(c: &mut Criterion) {
     }
 }
 
+/// The numeric factorisation of one condensed Newton matrix of that rough step (session 25),
+/// by faer's partial-pivoting sparse LU (COLAMD order, symbolic analysis reused) and by
+/// skid's multifrontal LU with restricted pivoting (`sparse::symmetric_lu`, AMD order of
+/// A + Aᵀ, analysis reused): the choice `sparse::checked_lu` makes, measured.
+fn bench_film_lu(c: &mut Criterion) {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuSymbolicParams, NumericLu};
+    use faer::sparse::linalg::SupernodalThreshold;
+    use faer::sparse::SparseColMatRef;
+    use skid_solver::sparse::symmetric_lu::SymmetricPatternLu;
+    use skid_solver::wet::coupled::{condensed_matrix, System};
+    for cells in [40, 100] {
+        let p = skid_solver::test_problems::rough_step(cells).expect("rough step");
+        let sys = System::time_step(&p.film, &p.roughness, &p.old_flux, p.dt);
+        let (pattern, values) = condensed_matrix(&sys, &p.start).expect("condensed matrix");
+        let symbolic = factorize_symbolic_lu(
+            pattern.as_ref(),
+            LuSymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .expect("symbolic LU");
+        let par = faer::Par::Seq;
+        let mut scratch =
+            MemBuffer::new(symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default()));
+        let mut numeric = NumericLu::new();
+        c.bench_function(&format!("wet/film_lu_faer_{cells}x{cells}"), |b| {
+            b.iter(|| {
+                let a = SparseColMatRef::new(pattern.as_ref(), &values);
+                symbolic
+                    .factorize_numeric_lu(
+                        &mut numeric,
+                        a,
+                        par,
+                        MemStack::new(&mut scratch),
+                        Default::default(),
+                    )
+                    .map(|_| ())
+                    .expect("faer LU")
+            })
+        });
+        let mut lu = SymmetricPatternLu::new(pattern.as_ref()).expect("analysis");
+        c.bench_function(&format!("wet/film_lu_multifrontal_{cells}x{cells}"), |b| {
+            b.iter(|| lu.factorize(&values).expect("multifrontal LU"))
+        });
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = bench, bench_transient, bench_newton_iteration
+    targets = bench, bench_transient, bench_newton_iteration, bench_film_lu
 }
 criterion_main!(benches);

@@ -86,6 +86,26 @@ pub const TARGETS: &[(&str, &str, &str)] = &[
         "unit cost of the 101² × 1500 target (#5: ≈ 52 per step; one per step would already be ≈ 30 s)",
     ),
     (
+        "wet_film_lu_faer_40x40",
+        "numeric factorisation of one condensed Newton matrix of the 41² rough step (3 362 unknowns) by faer's partial-pivoting sparse LU (COLAMD, analysis reused; skid's choice until session 24)",
+        "— (the comparison behind sparse::checked_lu)",
+    ),
+    (
+        "wet_film_lu_multifrontal_40x40",
+        "the same matrix by skid's multifrontal LU with restricted pivoting (AMD on A + Aᵀ, analysis reused; sparse::symmetric_lu, session 25)",
+        "— (the comparison behind sparse::checked_lu)",
+    ),
+    (
+        "wet_film_lu_faer_100x100",
+        "numeric factorisation of one condensed Newton matrix of the 101² rough step (20 402 unknowns) by faer's partial-pivoting sparse LU",
+        "— (the comparison behind sparse::checked_lu)",
+    ),
+    (
+        "wet_film_lu_multifrontal_100x100",
+        "the same matrix by skid's multifrontal LU with restricted pivoting (sparse::symmetric_lu, session 25)",
+        "— (the comparison behind sparse::checked_lu)",
+    ),
+    (
         "wet_pad_steady_100x100",
         "Reynolds assembly + sparse Cholesky + solve, 101² nodes",
         "linear core of the 50 ms tire target (#5)",

@@ -882,6 +882,19 @@ pub const STALL_STEP: f64 = 1.0 / 1024.0;
 /// fail with the exit there).
 pub const STALL_ITERATIONS: usize = 3;
 
+/// The condensed Newton matrix of `sys` at `s` — the one every Newton iteration factorises
+/// ([`newton_step`]: two unknowns per node, CSC with rows sorted) — and its values: the
+/// linear-solver benches' test matrix (`benches/benches/wet.rs`).
+pub fn condensed_matrix(
+    sys: &System,
+    s: &FilmState,
+) -> Result<(SymbolicSparseColMat<usize>, Vec<f64>), WetError> {
+    let lin = assemble(sys, s, true);
+    let mut pat = Pattern::new(&lin, lin.residual.len())?;
+    newton_step(&lin, &mut pat)?;
+    Ok((pat.solver.pattern().clone(), pat.values))
+}
+
 /// Solve one system by semismooth Newton with an Armijo line search on ½‖F‖². `pattern` is
 /// built on first use and reused. Stops with [`WetError::NotConverged`] when the budget is
 /// spent.
