@@ -293,4 +293,44 @@ mod tests {
         let out = lu.solve(a.val(), x.as_mut());
         assert!(out.is_err(), "a zero column solved: {out:?}");
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+        /// Stress: random two-field grid operators (1–30 × 1–20 nodes, random entries in
+        /// [−1, 1), diagonals of 0–8, a random share of them zeroed) are either solved with
+        /// a normwise backward error ≤ 1e-12 — recomputed here from the matrix, whatever the
+        /// route — or reported singular; never a silent inaccurate or non-finite solution.
+        #[test]
+        fn every_solve_is_backward_stable_or_an_error(
+            nx in 1usize..30, ny in 1usize..20, diag in 0.0..8.0f64,
+            zeroed in 0.0..1.0f64, seed in 0u64..1000,
+        ) {
+            let (pairs, mut vals, n) = grid_matrix(nx, ny, diag, seed);
+            let mut st = seed ^ 0x5eed;
+            for (p, v) in pairs.iter().zip(vals.iter_mut()) {
+                if p.row == p.col && 0.5 * (lcg(&mut st) + 1.0) < zeroed {
+                    *v = 0.0;
+                }
+            }
+            let (mut lu, a) = build(&pairs, &vals, n);
+            let b = Mat::from_fn(n, 2, |_, _| lcg(&mut st));
+            let mut x = b.clone();
+            match lu.solve(a.val(), x.as_mut()) {
+                Ok(_) => {
+                    let r = &b - &a * &x;
+                    let dense = a.to_dense();
+                    let norm_a = (0..n)
+                        .map(|i| (0..n).map(|j| dense[(i, j)].abs()).sum::<f64>())
+                        .fold(0.0f64, f64::max);
+                    for c in 0..2 {
+                        let omega = r.col(c).norm_max()
+                            / (norm_a * x.col(c).norm_max() + b.col(c).norm_max());
+                        proptest::prop_assert!(omega <= BACKWARD_ERROR_TOLERANCE, "ω = {omega:e}");
+                    }
+                }
+                // a reported failure is allowed: these matrices may be (near) singular
+                Err(e) => proptest::prop_assert!(!e.is_empty()),
+            }
+        }
+    }
 }
