@@ -5,10 +5,10 @@
 //! symbolic phase must allow for every row order: it orders the columns by COLAMD and bounds
 //! the fill by the Cholesky factor of AᵀA (George & Ng 1987, *SIAM J. Sci. Stat. Comput.* 8,
 //! 877). For the wet film's Jacobians — a 2-D grid with two unknowns per node, diagonally
-//! strong — that bound is loose: on the 101² rough time step (20 402 unknowns) faer's LU takes
-//! 34 ms where an LDLᵀ of the same pattern made symmetric, AMD-ordered, takes 7.6 ms. This
-//! factorisation takes the second route for an unsymmetric matrix: the pattern of A + Aᵀ is
-//! ordered by AMD and analysed by faer's supernodal symbolic Cholesky; the numeric phase is a
+//! strong — that bound is loose: on the 101² rough time step (20 402 unknowns) faer's numeric
+//! LU takes 26.6 ms and this factorisation 7.2 ms (criterion `wet/film_lu_*`,
+//! docs/performance.md). It takes the symmetric route for an unsymmetric matrix: the
+//! pattern of A + Aᵀ is ordered by AMD and analysed by faer's supernodal symbolic Cholesky; the numeric phase is a
 //! multifrontal LU on that assembly tree (Duff & Reid 1983, *ACM TOMS* 9, 302; Liu 1992, *SIAM
 //! Review* 34, 82), so L and Uᵀ have the Cholesky factor's pattern. Each front is
 //!
@@ -23,8 +23,8 @@
 //! Pivoting is *restricted* (static across supernodes): a pivot that is small against its
 //! column's entries outside the block is not delayed. Stability is therefore not guaranteed
 //! the way partial pivoting's is; the factorisation reports a zero or non-finite pivot as
-//! an error, and the caller ([`crate::wet::coupled`]) checks the backward error of every
-//! solve and falls back to faer's partial-pivoting LU when it is not at round-off
+//! an error, and [`crate::sparse::checked_lu`] checks the backward error of every solve and
+//! falls back to faer's partial-pivoting LU when it is not at round-off
 //! (MUMPS-style static pivoting with a check; Li & Demmel 2003, *ACM TOMS* 29, 110, on the
 //! backward-error test and iterative refinement for static pivoting).
 
@@ -77,9 +77,8 @@ pub struct PivotBreakdown {
 /// The symbolic analysis and the numeric factors of a matrix of one sparsity pattern.
 pub struct SymmetricPatternLu {
     n: usize,
-    /// AMD order: new index i is original index `fwd[i]`; `inv` is its inverse.
+    /// AMD order: new index i is original index `fwd[i]`.
     fwd: Vec<usize>,
-    inv: Vec<usize>,
     nodes: Vec<Supernode>,
     /// (front position, CSC slot) pairs, grouped by supernode (`Supernode::assembly`).
     assembly: Vec<(u32, u32)>,
@@ -233,7 +232,6 @@ impl SymmetricPatternLu {
         Ok(SymmetricPatternLu {
             n,
             fwd,
-            inv,
             nodes,
             assembly,
             lu11: vec![0.0; at11],
@@ -449,7 +447,6 @@ impl SymmetricPatternLu {
                 rhs[(self.fwd[i], c)] = y[i + c * n];
             }
         }
-        let _ = &self.inv;
     }
 }
 
