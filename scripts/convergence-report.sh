@@ -279,9 +279,11 @@ script).* The same case at 30 mph, `numerics.wet: { grid: G, steps: N }`, the di
 1500 steps on 25 / 50 / 75 / 100 cells: 8.784 / 9.403 / 10.451 / 11.467 N (+7 / +11 / +10 %
 per step of 25 cells: no flattening up to 100 cells; viscous drag and contact load rise,
 pressure drag falls, as on every rough ladder at the 10 µm threshold); 250 / 500 / 1000 / 1500
-steps on 100 cells: 11.366 / 11.396 / 11.486 / 11.467 N. Table, costs and verdicts:
-docs/models/wet.md "§3.5 at the dissertation's sizes". 125–201 cells and 2000–3000 steps were
-not run (≈ a day of one core for the whole study).
+steps on 100 cells: 11.366 / 11.396 / 11.486 / 11.467 N. Session 25 (the checked multifrontal
+LU, a different round-off path): 1500 / 2000 steps on 100 cells 11.470 / 11.462 N (27.1 / 34.3
+CPU-min), −0.07 % from 1500 to 2000, within the time-average error. Table, costs and verdicts:
+docs/models/wet.md "§3.5 at the dissertation's sizes". 125–201 cells and 3000 steps were
+not run (≈ half a day of one core for the rest of the study).
 
 ## Wet model: rough transient, time step refined at a fixed grid (`wet-time-steps`), total drag at 30 mph against sub-steps per cell (backward Euler, nominal order 1)
 
