@@ -281,9 +281,10 @@ per step of 25 cells: no flattening up to 100 cells; viscous drag and contact lo
 pressure drag falls, as on every rough ladder at the 10 µm threshold); 250 / 500 / 1000 / 1500
 steps on 100 cells: 11.366 / 11.396 / 11.486 / 11.467 N. Session 25 (the checked multifrontal
 LU, a different round-off path): 1500 / 2000 steps on 100 cells 11.470 / 11.462 N (27.1 / 34.3
-CPU-min), −0.07 % from 1500 to 2000, within the time-average error. Table, costs and verdicts:
-docs/models/wet.md "§3.5 at the dissertation's sizes". 125–201 cells and 3000 steps were
-not run (≈ half a day of one core for the rest of the study).
+CPU-min), −0.07 % from 1500 to 2000, within the time-average error; 125 cells at 1500 steps
+11.887 N (50.7 CPU-min), +3.6 % over 100 cells — the rise slows (+7 / +11 / +10 / +3.6 % per 25
+cells) but has not stopped. Table, costs and verdicts: docs/models/wet.md "§3.5 at the
+dissertation's sizes". 150–201 cells and 3000 steps were not run (≈ half a day of one core).
 
 ## Wet model: rough transient, time step refined at a fixed grid (`wet-time-steps`), total drag at 30 mph against sub-steps per cell (backward Euler, nominal order 1)
 
